@@ -9,6 +9,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Nothing here reads errno: without this, every sqrt carries a branch to a library call for
+# negative arguments, which keeps the per-pair loops from being compiled tight.
+add_compile_options(-fno-math-errno)
 find_program(CCACHE_PROGRAM ccache)  # optional: speeds up rebuilds where it is installed
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})

@@ -1,29 +1,13 @@
 // Throughput of the soil step (Google Benchmark): Drucker-Prager + artificial viscosity +
 // artificial stress + walls + gravity on a square lattice of N particles, 1 and 2 threads, and the
-// cost of each effect switched on alone. Numbers only: nothing here passes or fails.
-//   counters: particle_steps/s, pair_interactions/s (pairs in the shared list per step),
-//             bytes_per_particle (resident memory growth when the scene was built / N)
-#include "run/simulation.hpp"
-#include "scene/scene.hpp"
-
-#include <benchmark/benchmark.h>
-#include <omp.h>
+// cost of each effect switched on alone. Counters: bench/bench_common.hpp.
+#include "bench_common.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <memory>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 namespace {
-
-double resident_bytes() {
-  std::ifstream f("/proc/self/statm");
-  double pages = 0, resident = 0;
-  f >> pages >> resident;
-  return resident * static_cast<double>(::sysconf(_SC_PAGESIZE));
-}
 
 std::string scene_text(long n, const std::string& effects) {
   const double side = 1.0, dx = side / std::sqrt(static_cast<double>(n));
@@ -44,29 +28,7 @@ std::string scene_text(long n, const std::string& effects) {
 const std::string kAll = "\"gravity\", \"soil.drucker_prager\", \"boundary.walls\", "
                          "\"stabilisation.artificial_viscosity\", \"stabilisation.artificial_stress\"";
 
-void run_steps(benchmark::State& st, const std::string& effects) {
-  const long n = st.range(0);
-  omp_set_num_threads(static_cast<int>(st.range(1)));
-  const double before = resident_bytes();
-  auto sim = std::make_unique<sph::Simulation>(sph::parse_scene(scene_text(n, effects), "bench.toml"));
-  const double per_particle = (resident_bytes() - before) / static_cast<double>(sim->state().soil.size());
-  sim->step();  // warm up caches and the first neighbour list
-  std::size_t steps = 0;
-  for (auto _ : st) {
-    sim->step();
-    ++steps;
-  }
-  const double particles = static_cast<double>(sim->state().soil.size());
-  st.counters["particles"] = particles;
-  st.counters["particle_steps/s"] = benchmark::Counter(particles * static_cast<double>(steps), benchmark::Counter::kIsRate);
-  st.counters["pair_interactions/s"] =
-      benchmark::Counter(static_cast<double>(sim->state().neighbours.pairs()) * static_cast<double>(steps),
-                         benchmark::Counter::kIsRate);
-  st.counters["bytes_per_particle"] = per_particle;
-  st.counters["threads"] = static_cast<double>(st.range(1));
-}
-
-void BM_SoilStep(benchmark::State& st) { run_steps(st, kAll); }
+void BM_SoilStep(benchmark::State& st) { bench::run_steps(st, scene_text(st.range(0), kAll)); }
 BENCHMARK(BM_SoilStep)
     ->ArgsProduct({{1000, 10000, 100000, 1000000}, {1, 2}})
     ->ArgNames({"N", "threads"})
@@ -75,7 +37,9 @@ BENCHMARK(BM_SoilStep)
     ->MinTime(1.0);
 
 // Each effect alone on top of the SPH soil it needs (soil.elastic is the bare continuum).
-void BM_EffectAlone(benchmark::State& st, const std::string& effects) { run_steps(st, effects); }
+void BM_EffectAlone(benchmark::State& st, const std::string& effects) {
+  bench::run_steps(st, scene_text(st.range(0), effects));
+}
 BENCHMARK_CAPTURE(BM_EffectAlone, soil_elastic, std::string("\"soil.elastic\""))->Args({100000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_EffectAlone, soil_drucker_prager, std::string("\"soil.drucker_prager\""))->Args({100000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_EffectAlone, elastic_plus_gravity, std::string("\"soil.elastic\", \"gravity\""))->Args({100000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();

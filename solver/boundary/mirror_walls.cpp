@@ -2,6 +2,7 @@
 #include "boundary/mirror_walls.hpp"
 
 #include "core/error.hpp"
+#include "io/binary.hpp"
 #include "soil/linear_elastic.hpp"
 
 #include <algorithm>
@@ -60,7 +61,7 @@ void MirrorWalls::build(State& st, bool positions) {
   if (positions) {
     gh.clear();
     chain_.clear();
-    const double reach = st.kernel->support();
+    const double reach = st.kernel->support() + st.neighbour_skin;  // images serve the list until its next build
     std::vector<int> near;
     for (std::size_t a = 0; a < soil.size(); ++a) {
       near.clear();
@@ -106,27 +107,57 @@ void MirrorWalls::build(State& st, bool positions) {
 }
 
 void MirrorWalls::after_kick(State& s) { build(s, false); }
-void MirrorWalls::prepare(State& s) { build(s, true); }
+
+// The images' sources are in State (saved with it); the walls each was reflected across are ours.
+void MirrorWalls::save(std::ostream& o) const {
+  std::vector<int> flat;
+  for (const auto& c : chain_) {
+    flat.push_back(static_cast<int>(c.size()));
+    flat.insert(flat.end(), c.begin(), c.end());
+  }
+  binary::put(o, flat);
+}
+
+void MirrorWalls::restore(std::istream& i) {
+  std::vector<int> flat;
+  binary::get(i, flat);
+  chain_.clear();
+  for (std::size_t k = 0; k < flat.size();) {
+    const auto n = static_cast<std::size_t>(flat[k++]);
+    if (k + n > flat.size()) throw std::runtime_error("checkpoint is corrupt (wall images)");
+    chain_.emplace_back(flat.begin() + static_cast<std::ptrdiff_t>(k), flat.begin() + static_cast<std::ptrdiff_t>(k + n));
+    k += n;
+  }
+}
+void MirrorWalls::prepare(State& s) { build(s, s.rebuild_neighbours); }
 
 void MirrorWalls::forces(State& st) {
-  for (std::size_t a = 0; a < st.soil.size(); ++a)
+  const std::size_t n = st.soil.size();
+  std::size_t crossed = n;  // the lowest index of a particle behind a wall (deterministic report)
+#pragma omp parallel for schedule(static) reduction(min : crossed) if(n >= kMinParallel)
+  for (std::size_t a = 0; a < n; ++a)
     for (std::size_t k = 0; k < walls_.size(); ++k) {
       const double d = (st.soil.x[a] - walls_[k].point).dot(walls_[k].normal);
       if (d >= r0_) continue;
-      if (d >= 0.0) {
-        const Vec2& n = walls_[k].normal;
-        const double q = (r0_ - d) / r0_, an = stiffness_ * q * q;
-        st.soil.a[a] += an * n;
-        const Vec2 vt = st.soil.v[a] - st.soil.v[a].dot(n) * n;
-        const double speed = vt.norm(), mu = friction_[static_cast<std::size_t>(st.soil.material[a])];
-        // Capped at |v_t|/dt: friction stops the sliding within a step but never reverses it.
-        if (!walls_[k].free_slip && speed > 0.0 && mu > 0.0)
-          st.soil.a[a] -= std::min(mu * an, speed / st.dt) / speed * vt;
+      if (d < 0.0) {
+        crossed = std::min(crossed, a);
         continue;
       }
+      const Vec2& nw = walls_[k].normal;
+      const double q = (r0_ - d) / r0_, an = stiffness_ * q * q;
+      st.soil.a[a] += an * nw;
+      const Vec2 vt = st.soil.v[a] - st.soil.v[a].dot(nw) * nw;
+      const double speed = vt.norm(), mu = friction_[static_cast<std::size_t>(st.soil.material[a])];
+      // Capped at |v_t|/dt: friction stops the sliding within a step but never reverses it.
+      if (!walls_[k].free_slip && speed > 0.0 && mu > 0.0)
+        st.soil.a[a] -= std::min(mu * an, speed / st.dt) / speed * vt;
+    }
+  if (crossed == n) return;
+  for (std::size_t k = 0; k < walls_.size(); ++k)
+    if ((st.soil.x[crossed] - walls_[k].point).dot(walls_[k].normal) < 0.0) {
       std::ostringstream o;
-      o << "guard 'wall crossing': soil particle " << st.soil.id[a] << " at (" << st.soil.x[a].x() << ", "
-        << st.soil.x[a].y() << ") m crossed wall '" << names_[k] << "' at t = " << st.t
+      o << "guard 'wall crossing': soil particle " << st.soil.id[crossed] << " at (" << st.soil.x[crossed].x() << ", "
+        << st.soil.x[crossed].y() << ") m crossed wall '" << names_[k] << "' at t = " << st.t
         << " s; likely cause: a time step too large for the impact speed (lower time.cfl)";
       throw RunAborted(o.str());
     }

@@ -32,6 +32,8 @@ class MirrorWalls : public Effect {
   void after_kick(State& s) override;  // images take the half-step velocities
   void prepare(State& s) override;     // images of the new positions and stresses
   void forces(State& s) override;      // no-penetration force; a particle behind a wall stops the run
+  void save(std::ostream& o) const override;  // the walls of each image (the set outlives a step with a skin)
+  void restore(std::istream& i) override;
 
  private:
   struct Image { Vec2 point, normal; bool free_slip; };

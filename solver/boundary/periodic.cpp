@@ -2,6 +2,7 @@
 #include "boundary/periodic.hpp"
 
 #include "core/error.hpp"
+#include "io/binary.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -49,11 +50,17 @@ void PeriodicBox::build(State& st, bool positions) {
   if (positions) {
     gh.clear();
     shift_.clear();
-    const double reach = st.kernel->support();
+    const double reach = st.kernel->support() + st.neighbour_skin;  // images serve the list until its next build
+    if (2.0 * reach >= std::min(period_.x(), period_.y())) {
+      std::ostringstream o;
+      o << file_ << ": key 'periodic.period' = (" << period_.x() << ", " << period_.y() << ") m must exceed twice the "
+        << "kernel support plus the neighbour skin (" << 2.0 * reach << " m); lower run.neighbour_skin or widen the box";
+      throw InputError(o.str());
+    }
     for (std::size_t a = 0; a < soil.size(); ++a) {
       const Vec2 r = soil.x[a] - lo_;
       // Per axis the shifts 0 and, near an edge, one period towards the opposite edge
-      // (period > support, so a particle is near one edge of an axis at most).
+      // (period > 2 reach, so a particle is near one edge of an axis at most).
       const auto shifts = [&](int d) {
         std::vector<double> s{0.0};
         if (r[d] < reach) s.push_back(period_[d]);
@@ -83,7 +90,11 @@ void PeriodicBox::build(State& st, bool positions) {
 }
 
 void PeriodicBox::after_kick(State& s) { build(s, false); }
-void PeriodicBox::prepare(State& s) { build(s, true); }
+
+// The images' sources are in State (saved with it); their shifts are this effect's.
+void PeriodicBox::save(std::ostream& o) const { binary::put(o, shift_); }
+void PeriodicBox::restore(std::istream& i) { binary::get(i, shift_); }
+void PeriodicBox::prepare(State& s) { build(s, s.rebuild_neighbours); }
 
 void PeriodicBox::drift(State& st, double) {
   auto& x = st.soil.x;

@@ -1,6 +1,6 @@
 #pragma once
 // Periodic soil box as a ghost layer: every soil particle within the kernel support of a box edge
-// gets an image shifted by the period (and a corner image near two edges). An image copies its
+// (plus the neighbour list's skin) gets an image shifted by the period (and a corner image near two edges). An image copies its
 // source's velocity, stress, mass and density, so the SPH sums (eqs 2, 10-12) see an unbounded,
 // periodic continuum: no boundary error (the MMS case V1 needs exactly that).
 // Section [periodic]: min = [x, y] (m, the box corner; default domain.min), period = [Lx, Ly] (m).
@@ -18,6 +18,8 @@ class PeriodicBox : public Effect {
   void after_kick(State& s) override;  // images take the half-step velocities
   void drift(State& s, double dt) override;  // wraps positions into the box
   void prepare(State& s) override;     // images of the new positions and fields
+  void save(std::ostream& o) const override;  // the image shifts (the set outlives a step with a skin)
+  void restore(std::istream& i) override;
 
  private:
   void build(State& s, bool positions);

@@ -2,6 +2,7 @@
 // Cubic B-spline kernel of Monaghan & Lattanzio (1985/2005), 2D normalisation 10 / (7 pi h^2),
 // compact support 2h. Smoothing length h = (h/dx) * dx with h/dx a scene key (default 1.3).
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -23,16 +24,16 @@ class CubicSpline {
     }
     return 0.0;
   }
-  // dW/dr / r, so that grad_a W_ab = x_ab * dW_over_r(r) with x_ab = x_a - x_b (finite at r -> 0).
+  // dW/dr / r, so that grad_a W_ab = x_ab * dW_over_r(r) with x_ab = x_a - x_b. Written in q = r/h
+  // without dividing by r inside q < 1, so it is finite (-3 sigma / h^2) at r = 0. Both pieces are
+  // computed and blended arithmetically: it is evaluated once per pair and step, and a branch on q
+  // would be mispredicted for about every other pair.
   double dW_over_r(double r) const {
     const double q = r * inv_h_;
-    if (q < 1e-12) return sigma_ * inv_h_ * inv_h_ * (-3.0);  // limit of (-3q + 9q^2/4)/(q h^2) at q -> 0
-    if (q < 1.0) return sigma_ * inv_h_ * (-3.0 * q + 2.25 * q * q) / r;
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return sigma_ * inv_h_ * (-0.75 * t * t) / r;
-    }
-    return 0.0;
+    const double t = std::max(2.0 - q, 0.0);                                 // zero beyond the support
+    const double inner = -3.0 + 2.25 * q, outer = -0.75 * t * t / std::max(q, 1.0);
+    const double in = q < 1.0 ? 1.0 : 0.0;
+    return sigma_ * inv_h_ * inv_h_ * (outer + in * (inner - outer));
   }
   Eigen::Vector2d gradW(const Eigen::Vector2d& x_ab) const { return dW_over_r(x_ab.norm()) * x_ab; }
 

@@ -2,6 +2,7 @@
 #include "neighbours/cell_list.hpp"
 
 #include "core/error.hpp"
+#include "io/binary.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -78,6 +79,21 @@ void NeighbourList::build(const std::vector<Eigen::Vector2d>& points, std::size_
     std::uint32_t k = offsets_[i];
     visit(i, [&](std::uint32_t j) { indices_[k++] = j; });  // cell order: deterministic on any thread count
   }
+}
+
+void NeighbourList::save(std::ostream& o) const {
+  binary::put(o, cutoff_);
+  binary::put(o, offsets_);
+  binary::put(o, indices_);
+}
+
+void NeighbourList::restore(std::istream& i) {
+  binary::get(i, cutoff_);
+  binary::get(i, offsets_);
+  binary::get(i, indices_);
+  if (!offsets_.empty() && offsets_.back() != indices_.size())
+    throw std::runtime_error("checkpoint is corrupt (neighbour list)");
+  ++generation_;
 }
 
 }  // namespace sph

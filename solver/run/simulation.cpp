@@ -38,7 +38,7 @@ void Simulation::timed(const std::string& what, F&& f) {
   seconds_[what] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-Simulation::Simulation(const Scene& scene) : scene_(scene) {
+Simulation::Simulation(const Scene& scene) : scene_(scene), skin_(scene.neighbour_skin) {
   if (scene_.threads > 0) omp_set_num_threads(scene_.threads);
   effects_ = make_effects(scene_);
   if (!scene_.soil.empty()) {
@@ -98,21 +98,32 @@ int Simulation::substeps() const {
   return static_cast<int>(std::ceil(state_.dt / fast));
 }
 
-// Slow forces, once per step: everything but the fast (sub-cycled) effects.
+// Slow forces, once per step: everything but the fast (sub-cycled) effects. The neighbour list is
+// padded by a Verlet skin and rebuilt only when the points moved too far for it (run.neighbour_skin).
 void Simulation::compute_forces() {
+  double cutoff = 0;
+  for (const auto& e : effects_) cutoff = std::max(cutoff, e->interaction_radius(state_));
+  // Bodies move during the next step while this list serves their sub-steps: their travel in a step.
+  double v2 = 0;
+  for (const auto& v : state_.rigid.particles.v) v2 = std::max(v2, v.squaredNorm());
+  const double travel = std::sqrt(v2) * state_.dt;
+  timed("neighbour_search", [&] {
+    state_.rebuild_neighbours = cutoff > 0 && skin_.stale(state_.soil.x, state_.rigid.particles.x, cutoff, travel);
+    if (state_.rebuild_neighbours) state_.neighbour_skin = skin_.skin_for(cutoff, travel);
+  });
   for (auto& e : effects_) timed(e->name(), [&] { e->prepare(state_); });
   timed("neighbour_search", [&] {
-    double cutoff = 0;
-    for (const auto& e : effects_) cutoff = std::max(cutoff, e->interaction_radius(state_));
-    // Bodies move during the next step while this list serves their sub-steps: a skin of twice
-    // the largest boundary-particle travel in a step keeps every pair that can come into reach.
-    double vmax = 0;
-    for (const auto& v : state_.rigid.particles.v) vmax = std::max(vmax, v.norm());
-    const double skin = state_.rigid.particles.size() > 0 ? 2.0 * vmax * state_.dt : 0.0;
-    state_.gather_points();
-    if (cutoff > 0) state_.neighbours.build(state_.points, state_.ghost_offset(), cutoff + skin);
+    if (state_.rebuild_neighbours) {
+      state_.gather_points();
+      state_.neighbours.build(state_.points, state_.ghost_offset(), cutoff + state_.neighbour_skin);
+      skin_.built(state_.soil.x, state_.rigid.particles.x, cutoff, state_.neighbour_skin);
+      state_.rebuild_neighbours = false;  // the list is current: a later prepare() refreshes fields only
+    }
+    state_.refresh_kernel_pairs();
   });
-  for (auto& a : state_.soil.a) a.setZero();
+  auto& acc = state_.soil.a;
+#pragma omp parallel for schedule(static) if(acc.size() >= kMinParallel)
+  for (std::size_t a = 0; a < acc.size(); ++a) acc[a].setZero();
   for (auto& b : state_.rigid.bodies) {
     b.force.setZero();
     b.torque = 0;
@@ -242,26 +253,36 @@ void Simulation::check_energy() {
 void Simulation::check_guards() const {
   const auto& soil = state_.soil;
   const Vec2 lo = scene_.domain_min, hi = scene_.domain_max;
-  for (std::size_t a = 0; a < soil.size(); ++a) {
+  auto finite = [&](std::size_t a) {
     const Stress& s = soil.s[a];
-    const bool finite = soil.x[a].allFinite() && soil.v[a].allFinite() && std::isfinite(s.xx) &&
-                        std::isfinite(s.yy) && std::isfinite(s.xy) && std::isfinite(s.zz) && std::isfinite(soil.rho[a]);
-    if (!finite) {
-      std::ostringstream o;
-      o << "guard 'non-finite': soil particle " << soil.id[a] << " near (" << soil.x0[a].x() << ", " << soil.x0[a].y()
-        << ") m (initial position) has a NaN/Inf field at t = " << state_.t << " s, step " << state_.step
-        << "; likely cause: time step too large (lower time.cfl) or missing stabilisation "
-           "(effects stabilisation.artificial_viscosity)";
-      throw RunAborted(o.str());
-    }
+    return soil.x[a].allFinite() && soil.v[a].allFinite() && std::isfinite(s.xx) && std::isfinite(s.yy) &&
+           std::isfinite(s.xy) && std::isfinite(s.zz) && std::isfinite(soil.rho[a]);
+  };
+  auto inside = [&](std::size_t a) {
     const Vec2& x = soil.x[a];
-    if (x.x() < lo.x() || x.y() < lo.y() || x.x() > hi.x() || x.y() > hi.y()) {
-      std::ostringstream o;
-      o << "guard 'left the domain': soil particle " << soil.id[a] << " is at (" << x.x() << ", " << x.y()
-        << ") m at t = " << state_.t << " s, outside [domain] min/max; likely cause: an instability "
-           "(lower time.cfl) or a domain too small for the run-out (enlarge domain.max/min)";
-      throw RunAborted(o.str());
-    }
+    return !(x.x() < lo.x() || x.y() < lo.y() || x.x() > hi.x() || x.y() > hi.y());
+  };
+  // The first offending particle (lowest index, whatever the thread count) is the one reported.
+  const std::size_t n = soil.size();
+  std::size_t bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad) if(n >= kMinParallel)
+  for (std::size_t a = 0; a < n; ++a)
+    if (!finite(a) || !inside(a)) bad = std::min(bad, a);
+  if (bad < n && !finite(bad)) {
+    std::ostringstream o;
+    o << "guard 'non-finite': soil particle " << soil.id[bad] << " near (" << soil.x0[bad].x() << ", " << soil.x0[bad].y()
+      << ") m (initial position) has a NaN/Inf field at t = " << state_.t << " s, step " << state_.step
+      << "; likely cause: time step too large (lower time.cfl) or missing stabilisation "
+         "(effects stabilisation.artificial_viscosity)";
+    throw RunAborted(o.str());
+  }
+  if (bad < n) {
+    const Vec2& x = soil.x[bad];
+    std::ostringstream o;
+    o << "guard 'left the domain': soil particle " << soil.id[bad] << " is at (" << x.x() << ", " << x.y()
+      << ") m at t = " << state_.t << " s, outside [domain] min/max; likely cause: an instability "
+         "(lower time.cfl) or a domain too small for the run-out (enlarge domain.max/min)";
+    throw RunAborted(o.str());
   }
   if (state_.dt < 1e-4 * dt0_) {
     std::ostringstream o;
@@ -393,7 +414,7 @@ nlohmann::json Simulation::run(const RunOptions& opt) {
 
 namespace sph {
 
-static constexpr char kMagic[8] = {'S', 'P', 'H', 'C', 'K', 'P', 'T', '1'};
+static constexpr char kMagic[8] = {'S', 'P', 'H', 'C', 'K', 'P', 'T', '2'};  // 2: with the neighbour list
 
 static std::uint64_t scene_fingerprint(const Scene& s) {
   std::ostringstream o;
@@ -422,6 +443,10 @@ void Simulation::save_checkpoint(const std::string& path) const {
     std::vector<int> fk;
     for (const auto& [t, k] : frames_) { ft.push_back(t); fk.push_back(k); }
     put(o, ft); put(o, fk);
+    put(o, state_.ghosts.source);
+    put(o, state_.neighbour_skin);
+    state_.neighbours.save(o);
+    skin_.save(o);
     for (const auto& e : effects_) {
       std::ostringstream blob;
       e->save(blob);
@@ -462,6 +487,15 @@ void Simulation::restore_checkpoint(const std::string& path) {
     get(in, ft); get(in, fk);
     frames_.clear();
     for (std::size_t k = 0; k < ft.size() && k < fk.size(); ++k) frames_.emplace_back(ft[k], fk[k]);
+    {
+      auto& g = state_.ghosts;
+      get(in, g.source);
+      const std::size_t n = g.source.size();
+      g.x.resize(n); g.v.resize(n); g.m.resize(n); g.rho.resize(n); g.s.resize(n);
+    }
+    get(in, state_.neighbour_skin);
+    state_.neighbours.restore(in);
+    skin_.restore(in);
     for (auto& e : effects_) {
       std::string name, blob;
       get(in, name); get(in, blob);
@@ -473,13 +507,13 @@ void Simulation::restore_checkpoint(const std::string& path) {
     if (dynamic_cast<const InputError*>(&e)) throw;
     throw InputError(path + ": " + e.what());
   }
-  // Ghosts and neighbours are functions of the restored positions; accelerations were restored
-  // (recomputing them would use the end-of-step velocities, not the half-step ones they came from).
+  // The image layers (restored by their effects) take the restored fields; the list is the one
+  // the run was interrupted with. Accelerations were restored (recomputing them would use the
+  // end-of-step velocities, not the half-step ones they came from).
+  state_.rebuild_neighbours = false;
   for (auto& e : effects_) e->prepare(state_);
-  double cutoff = 0;
-  for (const auto& e : effects_) cutoff = std::max(cutoff, e->interaction_radius(state_));
   state_.gather_points();
-  if (cutoff > 0) state_.neighbours.build(state_.points, state_.ghost_offset(), cutoff);
+  state_.refresh_kernel_pairs();
   resumed_ = true;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The time loop: leapfrog (kick-drift-kick) over the effects a scene names, with the shared
 // neighbour search, the stable time step, run-time guards, output cadence and progress.
+#include "neighbours/verlet_skin.hpp"
 #include "run/effect.hpp"
 #include "scene/scene.hpp"
 
@@ -55,6 +56,7 @@ class Simulation {
   nlohmann::json run(const RunOptions& options);
 
   double kinetic_energy() const;
+  std::size_t neighbour_builds() const { return skin_.builds(); }  // list rebuilds so far (Verlet skin)
   nlohmann::json energies() const;
   nlohmann::json effect_seconds() const;
   nlohmann::json summary(const std::string& status, const std::string& diagnosis) const;
@@ -76,6 +78,7 @@ class Simulation {
 
   Scene scene_;
   State state_;
+  VerletSkin skin_;
   std::vector<std::unique_ptr<Effect>> effects_;
   std::map<std::string, double> seconds_;
   double wall_ = 0;

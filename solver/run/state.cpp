@@ -1,4 +1,8 @@
+#include "core/parallel.hpp"
 #include "run/state.hpp"
+
+#include <algorithm>
+#include <cmath>
 
 namespace sph {
 
@@ -8,6 +12,57 @@ void State::gather_points() {
   points.insert(points.end(), soil.x.begin(), soil.x.end());
   points.insert(points.end(), rigid.particles.x.begin(), rigid.particles.x.end());
   points.insert(points.end(), ghosts.x.begin(), ghosts.x.end());
+}
+
+void State::build_neighbours(double cutoff) {
+  gather_points();
+  neighbours.build(points, ghost_offset(), cutoff);
+  refresh_kernel_pairs();
+}
+
+void State::refresh_kernel_pairs() {
+  const std::size_t ns = soil.size(), g0 = ghost_offset();
+  auto& P = pairs;
+  P.step = step;
+  P.first.resize(ns);
+  P.last.resize(ns);
+  P.j.resize(neighbours.pairs());
+  P.dw_over_r.resize(neighbours.pairs());
+  if (!kernel || neighbours.size() < ns) {  // no SPH effect: no list, no pairs
+    std::fill(P.first.begin(), P.first.end(), 0u);
+    std::fill(P.last.begin(), P.last.end(), 0u);
+    return;
+  }
+  const CubicSpline& W = *kernel;
+  const double support2 = W.support() * W.support();
+  // Raw pointers: the stores below would otherwise make the compiler reload every vector's data.
+  const Vec2* xs = soil.x.data();
+  const Vec2* xg = ghosts.x.data();
+  std::uint32_t* pj = P.j.data();
+  double* pw = P.dw_over_r.data();
+#pragma omp parallel for schedule(static) if(ns >= kMinParallel)
+  for (std::size_t a = 0; a < ns; ++a) {
+    std::uint32_t k = neighbours.first(a);
+    P.first[a] = k;
+    const Vec2 xa = xs[a];
+    for (const std::uint32_t *it = neighbours.begin(a), *end = neighbours.end(a); it != end; ++it) {
+      const std::uint32_t b = *it;
+      if (b >= ns && b < g0) continue;  // a rigid-body particle: contact, not SPH
+      const Vec2 xab = xa - (b < ns ? xs[b] : xg[b - g0]);
+      const double r2 = xab.squaredNorm();
+      // Written always, kept when inside the support: no mispredicted branch per pair.
+      pj[k] = b;
+      pw[k] = W.dW_over_r(std::sqrt(r2));
+      k += r2 < support2 ? 1u : 0u;
+    }
+    P.last[a] = k;
+  }
+}
+
+std::size_t KernelPairs::size() const {
+  std::size_t n = 0;
+  for (std::size_t a = 0; a < first.size(); ++a) n += last[a] - first[a];
+  return n;
 }
 
 }  // namespace sph

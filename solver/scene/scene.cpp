@@ -158,6 +158,7 @@ Scene parse_scene(std::shared_ptr<toml::table> root, const std::string& file) {
   }
   if (auto r = top.table("run")) {
     s.threads = r->integer("threads", {0, 1024}, 0);
+    s.neighbour_skin = r->number("neighbour_skin", "-", {0.0, 1.0}, 0.1);
     r->finish();
   }
 

@@ -47,6 +47,7 @@ struct Scene {
   double output_every = 0;// s; 0 = first and last frame only
   bool write_vtk = true;
   int threads = 0;        // 0 = OpenMP default
+  double neighbour_skin = 0.1;  // Verlet skin, fraction of the interaction radius (0: rebuild every step)
   Vec2 gravity = Vec2(0, -9.81);
   double h_over_dx = 1.3;
   double soil_spacing = 0; // m

@@ -35,27 +35,33 @@ void ArtificialStress::initialise(State& st) { inv_w_dx_ = 1.0 / st.kernel->W(dx
 // Eq. 2's C_ab, artificial-stress part: a_a += sum_b m_b (R_a + R_b) f_ab^n . grad_a W_ab.
 void ArtificialStress::forces(State& st) {
   auto& soil = st.soil;
+  const KernelPairs& P = current_pairs(st);
   const auto& W = *st.kernel;
   const std::size_t ns = soil.size(), g0 = st.ghost_offset(), ng = st.ghosts.size();
-  r_.assign(g0 + ng, Stress{});
-#pragma omp parallel for schedule(static) if(ns >= kMinParallel)
-  for (std::size_t a = 0; a < ns; ++a) r_[a] = artificial_stress(soil.s[a], soil.rho[a], epsilon_);
-  for (std::size_t g = 0; g < ng; ++g) r_[g0 + g] = artificial_stress(st.ghosts.s[g], st.ghosts.rho[g], epsilon_);
+  r_.resize(g0 + ng);
+  bool tension = false;
+  auto r_of = [&](std::size_t k, const Stress& s, double rho) {
+    r_[k] = artificial_stress(s, rho, epsilon_);
+    return r_[k].xx != 0.0 || r_[k].yy != 0.0 || r_[k].xy != 0.0;
+  };
+#pragma omp parallel for schedule(static) reduction(|| : tension) if(ns >= kMinParallel)
+  for (std::size_t a = 0; a < ns; ++a) tension = r_of(a, soil.s[a], soil.rho[a]) || tension;
+#pragma omp parallel for schedule(static) reduction(|| : tension) if(ng >= kMinParallel)
+  for (std::size_t g = 0; g < ng; ++g) tension = r_of(g0 + g, st.ghosts.s[g], st.ghosts.rho[g]) || tension;
+  // R is exactly zero without tension (cohesionless soil in compression): the sum is exactly zero.
+  if (!tension) return;
 #pragma omp parallel for schedule(static) if(ns >= kMinParallel)
   for (std::size_t a = 0; a < ns; ++a) {
     const Stress& ra = r_[a];
     Vec2 acc = Vec2::Zero();
-    SphNeighbour nb{};
-    for (auto it = st.neighbours.begin(a); it != st.neighbours.end(a); ++it) {
-      if (!sph_neighbour(st, *it, nb)) continue;
-      const Stress& rb = r_[*it];
+    for_each_sph_pair(st, P, a, [&](const SphNeighbour& nb, const Vec2& xab, double dwr, std::uint32_t b) {
+      const Stress& rb = r_[b];
       const double txx = ra.xx + rb.xx, tyy = ra.yy + rb.yy, txy = ra.xy + rb.xy;
-      if (txx == 0.0 && tyy == 0.0 && txy == 0.0) continue;  // no tension at either end (exactly zero R)
-      const Vec2 xab = soil.x[a] - *nb.x;
+      if (txx == 0.0 && tyy == 0.0 && txy == 0.0) return;  // no tension at either end (exactly zero R)
       const double fn = std::pow(W.W(xab.norm()) * inv_w_dx_, n_);
-      const Vec2 grad = W.gradW(xab);
+      const Vec2 grad = dwr * xab;
       acc += (nb.m * fn) * Vec2(txx * grad.x() + txy * grad.y(), txy * grad.x() + tyy * grad.y());
-    }
+    });
     soil.a[a] += acc;
   }
 }

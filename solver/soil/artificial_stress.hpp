@@ -34,7 +34,7 @@ class ArtificialStress : public Effect {
 
  private:
   double epsilon_ = 0, n_ = 0, dx_ = 0, inv_w_dx_ = 0;
-  std::vector<Stress> r_;  // per SPH point in neighbour indexing (soil, then ghosts); boundary: zero
+  std::vector<Stress> r_;  // per SPH point in neighbour indexing (soil, then ghosts); boundary slots unused
 };
 
 }  // namespace sph

@@ -24,21 +24,21 @@ ArtificialViscosity::ArtificialViscosity(const Scene& scene) {
 
 void ArtificialViscosity::forces(State& st) {
   auto& soil = st.soil;
-  const auto& W = *st.kernel;
-  const double h = W.h(), eps = 0.01 * h * h;
+  const KernelPairs& P = current_pairs(st);
+  const double h = st.kernel->h(), eps = 0.01 * h * h;
 #pragma omp parallel for schedule(static) if(soil.size() >= kMinParallel)
   for (std::size_t a = 0; a < soil.size(); ++a) {
     Vec2 acc = Vec2::Zero();
-    SphNeighbour nb{};
-    for (auto it = st.neighbours.begin(a); it != st.neighbours.end(a); ++it) {
-      if (!sph_neighbour(st, *it, nb)) continue;
-      const Vec2 xab = soil.x[a] - *nb.x;
-      const double vx = (soil.v[a] - *nb.v).dot(xab);
-      if (vx >= 0.0) continue;
+    const Vec2 va = soil.v[a];
+    const double rho_a = soil.rho[a];
+    for_each_sph_pair(st, P, a, [&](const SphNeighbour& nb, const Vec2& xab, double dwr, std::uint32_t) {
+      // Approaching pairs only (v_ab . x_ab < 0); receding ones get mu = 0 and so no term. Without
+      // a branch: at rest the sign of v_ab . x_ab is noise and a branch on it mostly mispredicted.
+      const double vx = std::min((va - *nb.v).dot(xab), 0.0);
       const double mu = h * vx / (xab.squaredNorm() + eps);
-      const double pi = (-alpha_ * c_ * mu + beta_ * mu * mu) / (0.5 * (soil.rho[a] + nb.rho));
-      acc -= nb.m * pi * W.gradW(xab);
-    }
+      const double pi = (-alpha_ * c_ * mu + beta_ * mu * mu) / (0.5 * (rho_a + nb.rho));
+      acc -= nb.m * pi * (dwr * xab);
+    });
     soil.a[a] += acc;
   }
 }

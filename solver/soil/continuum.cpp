@@ -31,20 +31,19 @@ void SoilContinuum::initialise(State& s) {
 // grad v at particle a (eqs 10, 12): L^{ab} = sum_b (m_b/rho_b) (v_b - v_a)^a (grad_a W_ab)^b.
 void SoilContinuum::velocity_gradient(State& st) const {
   auto& soil = st.soil;
-  const auto& W = *st.kernel;
+  const KernelPairs& P = current_pairs(st);
 #pragma omp parallel for schedule(static) if(soil.size() >= kMinParallel)
   for (std::size_t a = 0; a < soil.size(); ++a) {
     double lxx = 0, lxy = 0, lyx = 0, lyy = 0;
-    SphNeighbour nb{};
-    for (auto it = st.neighbours.begin(a); it != st.neighbours.end(a); ++it) {
-      if (!sph_neighbour(st, *it, nb)) continue;
-      const Vec2 grad = W.gradW(soil.x[a] - *nb.x);
-      const Vec2 dv = (*nb.v - soil.v[a]) * (nb.m / nb.rho);
+    const Vec2 va = soil.v[a];
+    for_each_sph_pair(st, P, a, [&](const SphNeighbour& nb, const Vec2& xab, double dwr, std::uint32_t) {
+      const Vec2 grad = dwr * xab;
+      const Vec2 dv = (*nb.v - va) * (nb.m / nb.rho);
       lxx += dv.x() * grad.x();
       lxy += dv.x() * grad.y();
       lyx += dv.y() * grad.x();
       lyy += dv.y() * grad.y();
-    }
+    });
     soil.d[a] = {lxx, lyy, 0.5 * (lxy + lyx), 0.5 * (lxy - lyx)};
     soil.drho[a] = -soil.rho[a] * (lxx + lyy);
   }
@@ -63,30 +62,30 @@ void SoilContinuum::advance(State& st, double dt) {
 //   a_a += sum_b m_b (sigma_a / rho_a^2 + sigma_b / rho_b^2) . grad_a W_ab
 void SoilContinuum::forces(State& st) {
   auto& soil = st.soil;
-  const auto& W = *st.kernel;
+  const KernelPairs& P = current_pairs(st);
 #pragma omp parallel for schedule(static) if(soil.size() >= kMinParallel)
   for (std::size_t a = 0; a < soil.size(); ++a) {
     const Stress& sa = soil.s[a];
     const double ia = 1.0 / (soil.rho[a] * soil.rho[a]);
     Vec2 acc = Vec2::Zero();
-    SphNeighbour nb{};
-    for (auto it = st.neighbours.begin(a); it != st.neighbours.end(a); ++it) {
-      if (!sph_neighbour(st, *it, nb)) continue;
-      const Vec2 grad = W.gradW(soil.x[a] - *nb.x);
+    for_each_sph_pair(st, P, a, [&](const SphNeighbour& nb, const Vec2& xab, double dwr, std::uint32_t) {
+      const Vec2 grad = dwr * xab;
       const double ib = 1.0 / (nb.rho * nb.rho);
       const double txx = sa.xx * ia + nb.s->xx * ib, tyy = sa.yy * ia + nb.s->yy * ib,
                    txy = sa.xy * ia + nb.s->xy * ib;
       acc += nb.m * Vec2(txx * grad.x() + txy * grad.y(), txy * grad.x() + tyy * grad.y());
-    }
+    });
     soil.a[a] += acc;
   }
 }
 
 // CFL condition with the elastic (P-wave) speed: dt <= cfl * h / (c_p + |v|_max).
 double SoilContinuum::stable_dt(const State& st) const {
-  double vmax = 0;
-  for (const auto& v : st.soil.v) vmax = std::max(vmax, v.norm());
-  return cfl_ * st.kernel->h() / (c_max_ + vmax);
+  const auto& v = st.soil.v;
+  double v2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : v2) if(v.size() >= kMinParallel)
+  for (std::size_t a = 0; a < v.size(); ++a) v2 = std::max(v2, v[a].squaredNorm());
+  return cfl_ * st.kernel->h() / (c_max_ + std::sqrt(v2));
 }
 
 // Complementary elastic energy sum (m / rho) (sigma : C^-1 : sigma) / 2 per unit thickness.

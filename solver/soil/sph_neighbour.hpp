@@ -1,7 +1,10 @@
 #pragma once
-// Uniform access to an SPH neighbour j of the shared list: a soil particle or a wall ghost
-// (boundary particles of rigid bodies are not SPH neighbours: soil feels them only by contact).
+// Uniform access to the SPH neighbours of a soil particle at this step: soil particles and wall
+// images within the kernel support, from the step's kernel pairs (boundary particles of rigid
+// bodies are not SPH neighbours: soil feels them only by contact).
 #include "run/state.hpp"
+
+#include <stdexcept>
 
 namespace sph {
 
@@ -12,17 +15,28 @@ struct SphNeighbour {
   const Stress* s;
 };
 
-// Returns false when j is a rigid-body boundary particle.
-inline bool sph_neighbour(const State& st, std::uint32_t j, SphNeighbour& out) {
+// The kernel pairs, checked to belong to the positions of this step.
+inline const KernelPairs& current_pairs(const State& st) {
+  if (st.pairs.step != st.step || st.pairs.first.size() != st.soil.size())
+    throw std::logic_error("SPH kernel pairs are stale: State::refresh_kernel_pairs was not called after the positions changed");
+  return st.pairs;
+}
+
+// Calls f(neighbour, x_ab, dW/dr / r, b) for every SPH pair (a, b) of soil particle a.
+template <class F>
+inline void for_each_sph_pair(const State& st, const KernelPairs& P, std::size_t a, F&& f) {
   const std::size_t ns = st.soil.size(), g0 = st.ghost_offset();
-  if (j < ns) {
-    out = {&st.soil.x[j], &st.soil.v[j], st.soil.m[j], st.soil.rho[j], &st.soil.s[j]};
-    return true;
+  const Vec2 xa = st.soil.x[a];
+  const std::uint32_t* pj = P.j.data();
+  const double* pw = P.dw_over_r.data();
+  const SoilParticles& s = st.soil;
+  const GhostParticles& g = st.ghosts;
+  for (std::uint32_t k = P.first[a], end = P.last[a]; k < end; ++k) {
+    const std::uint32_t b = pj[k];
+    const SphNeighbour nb = b < ns ? SphNeighbour{&s.x[b], &s.v[b], s.m[b], s.rho[b], &s.s[b]}
+                                   : SphNeighbour{&g.x[b - g0], &g.v[b - g0], g.m[b - g0], g.rho[b - g0], &g.s[b - g0]};
+    f(nb, Vec2(xa - *nb.x), pw[k], b);
   }
-  if (j < g0) return false;
-  const std::size_t g = j - g0;
-  out = {&st.ghosts.x[g], &st.ghosts.v[g], st.ghosts.m[g], st.ghosts.rho[g], &st.ghosts.s[g]};
-  return true;
 }
 
 }  // namespace sph

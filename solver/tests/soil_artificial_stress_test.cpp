@@ -108,8 +108,7 @@ TEST(ArtificialStress, PairTermOfTwoParticles) {
     st.soil.s[a] = {sxx, 0, 0, 0};
   }
   st.kernel.emplace(1.3 * dx);
-  st.gather_points();
-  st.neighbours.build(st.points, st.ghost_offset(), st.kernel->support());
+  st.build_neighbours(st.kernel->support());
   as.initialise(st);
   as.forces(st);
   const double rxx = -0.3 * sxx / (rho * rho);
