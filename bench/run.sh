@@ -14,14 +14,15 @@ build="$1"
 reps="${2:-3}"
 out="$build/bench"
 mkdir -p "$out/csv" "$out/json"
-rm -f "$out"/csv/*.csv "$out"/json/*.json
+rm -f "$out"/csv/*.csv "$out"/csv/*.err "$out"/json/*.json
 for exe in soil_step contact_step; do
   for t in $("$build/bench/bench_$exe" --benchmark_list_tests); do
     f="$(echo "$t" | tr '/:' '__')"
     echo "bench: $t" >&2
     "$build/bench/bench_$exe" --benchmark_filter="^${t}\$" --benchmark_repetitions="$reps" \
       --benchmark_report_aggregates_only=true --benchmark_format=csv \
-      --benchmark_out="$out/json/$f.json" --benchmark_out_format=json > "$out/csv/$f.csv" 2>/dev/null
+      --benchmark_out="$out/json/$f.json" --benchmark_out_format=json > "$out/csv/$f.csv" 2> "$out/csv/$f.err" ||
+      { echo "bench: $t FAILED:" >&2; tail -3 "$out/csv/$f.err" >&2; rm -f "$out/csv/$f.csv"; }
   done
 done
 # One row per configuration: the median of the repetitions. Columns are found by their CSV header

@@ -18,10 +18,13 @@ std::string scene_text(long n, const std::string& effects) {
     << "[[materials]]\nname = \"soil\"\ndensity = 2344.6\nyoung_modulus = 1.5e6\npoisson_ratio = 0.3\n"
     << "friction_angle = 19.8\ndilatancy_angle = 0.0\ncohesion = 0.0\n"
     << "[[soil]]\nmaterial = \"soil\"\nspacing = " << dx << "\ninitial_stress = \"k0\"\n"
-    << "rectangle = { min = [0.0, 0.0], max = [" << side << ", " << side << "] }\n"
-    << "[[walls]]\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\ntype = \"fixed\"\n"
-    << "[[walls]]\npoint = [0.0, 0.0]\nnormal = [1.0, 0.0]\ntype = \"free_slip\"\n"
-    << "[artificial_viscosity]\nalpha = 0.1\nbeta = 0.1\n[artificial_stress]\nepsilon = 0.5\nn = 2.55\n";
+    << "rectangle = { min = [0.0, 0.0], max = [" << side << ", " << side << "] }\n";
+  // A section is only allowed with its effect.
+  if (effects.find("boundary.walls") != std::string::npos)
+    o << "[[walls]]\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\ntype = \"fixed\"\n"
+      << "[[walls]]\npoint = [0.0, 0.0]\nnormal = [1.0, 0.0]\ntype = \"free_slip\"\n";
+  if (effects.find("artificial_viscosity") != std::string::npos) o << "[artificial_viscosity]\nalpha = 0.1\nbeta = 0.1\n";
+  if (effects.find("artificial_stress") != std::string::npos) o << "[artificial_stress]\nepsilon = 0.5\nn = 2.55\n";
   return o.str();
 }
 

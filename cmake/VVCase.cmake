@@ -1,5 +1,5 @@
 # vv_add_case(<case> COMMAND <exe> [args...] KIND verification|validation|stability
-#             TIER quick|full [TIMEOUT s] [LABELS ...] [KNOWN_DEVIATIONS metric...])
+#             TIER quick|full [TIMEOUT s] [THREADS n] [LABELS ...] [KNOWN_DEVIATIONS metric...])
 #
 # Registers two CTest tests, the OpenGeoSys AddTest / MOOSE spec way:
 #   <case>.run    runs the case; it writes ${VV_RESULTS_DIR}/<case>.json and exits 0 when it produced
@@ -8,21 +8,28 @@
 #                 metrics that miss their requirement for a reason the case README documents (a
 #                 model limitation). They stay red in the report; one that starts passing fails the
 #                 check, so the list cannot outlive the deviation.
+# THREADS (default 1) is the run's OpenMP thread count and the cores it reserves (CTest PROCESSORS),
+# so `ctest -j N` never puts more threads than cores on the machine: OpenMP threads spinning at a
+# barrier while another case holds their core cost more than they save.
 # The run sets up the fixture `vv_results`, whose cleanup is the report, so any ctest selection
 # renders the report from exactly the results it produced.
 function(vv_add_case name)
-  cmake_parse_arguments(C "" "KIND;TIER;TIMEOUT" "COMMAND;LABELS;KNOWN_DEVIATIONS" ${ARGN})
+  cmake_parse_arguments(C "" "KIND;TIER;TIMEOUT;THREADS" "COMMAND;LABELS;KNOWN_DEVIATIONS" ${ARGN})
   if(NOT C_COMMAND OR NOT C_KIND OR NOT C_TIER)
     message(FATAL_ERROR "vv_add_case(${name}): COMMAND, KIND and TIER are required")
   endif()
   if(NOT C_TIMEOUT)
     set(C_TIMEOUT 1500)
   endif()
+  if(NOT C_THREADS)
+    set(C_THREADS 1)
+  endif()
   set(labels ${C_KIND} ${C_TIER} ${C_LABELS})
   add_test(NAME ${name}.run COMMAND ${C_COMMAND} --case ${name} --results ${VV_RESULTS_DIR}
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties(${name}.run PROPERTIES LABELS "${labels}" TIMEOUT ${C_TIMEOUT}
-                       FIXTURES_SETUP "vv_results;${name}_results")
+                       FIXTURES_SETUP "vv_results;${name}_results" PROCESSORS ${C_THREADS}
+                       ENVIRONMENT "OMP_NUM_THREADS=${C_THREADS}")
   set(known)
   foreach(m IN LISTS C_KNOWN_DEVIATIONS)
     list(APPEND known --known-deviation "${m}")

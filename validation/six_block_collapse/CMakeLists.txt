@@ -15,5 +15,5 @@ target_compile_definitions(case_six_block_collapse PRIVATE
 vv_add_case(six_block_collapse_coarse COMMAND case_six_block_collapse --level coarse KIND validation TIER quick TIMEOUT 1200)
 # The paper's resolution (0.25 cm): the judged run-out. Known deviation (README "Result"): the model
 # wall does not collapse, run-out 53.9 cm against ~68 cm; red in the report.
-vv_add_case(six_block_collapse COMMAND case_six_block_collapse --level fine KIND validation TIER full TIMEOUT 14400
+vv_add_case(six_block_collapse COMMAND case_six_block_collapse --level fine KIND validation TIER full TIMEOUT 14400 THREADS 2
             KNOWN_DEVIATIONS "run-out of Block No. 1 (farthest block front) vs experiment")

@@ -2,6 +2,7 @@
 // fixed plane of boundary particles, friction mu = 0.6 (effects rigid_bodies, contact.block_wall,
 // friction). The plane stays horizontal and gravity is rotated by theta, so the slope direction is
 // +x and the travelled distance is the com's x displacement.
+#include "analysis/order_fit.hpp"
 #include "io/results.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
@@ -189,6 +190,32 @@ int main(int argc, char** argv) {
   }
   fr.close();
   res.series("apparent_friction", res.file("apparent_friction.csv"));
+
+  // Refinement of both spacings at the fixed ratio 1/1.618 (issue 9: a GCI for every resolution
+  // study). The particle bumps are self-similar in s (amplitude and wavelength both scale with it),
+  // so mu_app need not tend to mu as s -> 0; the GCI states whether the sequence converges at all.
+  {
+    std::vector<double> xs, err, val, wall;
+    for (double s : {0.01, 0.005, 0.0025, 0.00125}) {
+      const double th = 45 * deg;
+      const Run r = run({th, s, s / 1.618, 0, T});
+      const double mu_app = std::tan(th) - 2 * at(r, T) / (T * T) / (g * std::cos(th));
+      xs.push_back(s);
+      val.push_back(mu_app);
+      err.push_back(std::abs(mu_app - mu) / mu);
+      wall.push_back(r.wall_s);
+      std::printf("  spacing study: s_block = %.5f m: mu_apparent %.5f\n", s, mu_app);
+      res.add({"spacing study: apparent friction, s_block = " + std::to_string(s * 1e3).substr(0, 4) + " mm", mu_app, mu,
+               0, "-", "45 deg slope, s_base = s_block / 1.618", Check::info});
+    }
+    nlohmann::json study = analysis::study_json(
+        {"sliding block: boundary spacing", "s_block [m]", xs, err, wall, "|mu_app - mu| / mu", 0.0},
+        analysis::fit_order(xs, err));
+    study["value"] = val;
+    study["value_label"] = "apparent friction mu_app";
+    study["reference_value"] = mu;
+    res.extra()["studies"] = nlohmann::json::array({study});
+  }
 
   // Stopping distance on a flat plane from v0 = 0.5 m/s: v0^2 / (2 mu g).
   {
