@@ -1,4 +1,6 @@
 #include "neighbours/cell_list.hpp"
+#include "neighbours/verlet_skin.hpp"
+#include "run/state.hpp"
 
 #include <gtest/gtest.h>
 
@@ -48,4 +50,73 @@ TEST(Neighbours, LatticeOnCellEdges) {
     const std::set<std::uint32_t> got(nl.begin(i), nl.end(i));
     EXPECT_EQ(got, brute(p, i, rc * 1.0000001));
   }
+}
+
+// --- Verlet skin --------------------------------------------------------------------------------
+TEST(VerletSkin, StaleExactlyWhenTwoPointsMayHaveClosedTheSkin) {
+  using V = std::vector<Eigen::Vector2d>;
+  sph::VerletSkin skin(0.1);
+  V a{{0, 0}, {1, 0}}, none;
+  const double cutoff = 1.0;
+  EXPECT_TRUE(skin.stale(a, none, cutoff, 0.0)) << "never built";
+  const double s = skin.skin_for(cutoff, 0.0);
+  EXPECT_DOUBLE_EQ(s, 0.1);
+  skin.built(a, none, cutoff, s);
+  EXPECT_FALSE(skin.stale(a, none, cutoff, 0.0));
+  V moved = a;
+  moved[1].x() -= 0.049;  // 2 * 0.049 < 0.1: no pair can have come from beyond cutoff + skin
+  EXPECT_FALSE(skin.stale(moved, none, cutoff, 0.0));
+  moved[1].x() -= 0.002;  // 2 * 0.051 >= 0.1
+  EXPECT_TRUE(skin.stale(moved, none, cutoff, 0.0));
+  // Travel still to come (bodies' sub-steps) counts as displacement.
+  EXPECT_TRUE(skin.stale(a, none, cutoff, 0.05));
+  EXPECT_TRUE(skin.stale(a, none, 1.5 * cutoff, 0.0)) << "a larger cutoff needs a new list";
+  EXPECT_TRUE(skin.stale(V{{0, 0}}, none, cutoff, 0.0)) << "a point set of another size";
+  // The second set (rigid-body particles) is tracked after the first.
+  V b{{5, 5}};
+  skin.built(a, b, cutoff, s);
+  b[0].y() += 0.06;
+  EXPECT_TRUE(skin.stale(a, b, cutoff, 0.0));
+}
+
+TEST(VerletSkin, ZeroFractionRebuildsEveryStepWithTheBodiesTravelAsPadding) {
+  sph::VerletSkin skin(0.0);
+  std::vector<Eigen::Vector2d> a{{0, 0}}, none;
+  EXPECT_DOUBLE_EQ(skin.skin_for(1.0, 0.01), 0.02);
+  skin.built(a, none, 1.0, 0.02);
+  EXPECT_TRUE(skin.stale(a, none, 1.0, 0.0));
+}
+
+// --- Kernel pairs ------------------------------------------------------------------------------
+// The pairs kept from a skin-padded list are exactly the SPH pairs inside the support, also after
+// the points moved (less than half the skin) without a rebuild, with dW/dr / r of the kernel.
+TEST(KernelPairs, AreTheSupportPairsOfASkinPaddedListAfterMotion) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0), d(-1.0, 1.0);
+  sph::State st;
+  const std::size_t n = 800;
+  st.soil.resize(n);
+  for (auto& x : st.soil.x) x = {u(rng), u(rng)};
+  st.ghosts.x = {{-0.01, 0.5}, {0.5, -0.02}};  // images take part as neighbours, not as query points
+  st.kernel.emplace(0.02);
+  const double support = st.kernel->support(), skin = 0.1 * support;
+  st.build_neighbours(support + skin);
+  for (auto& x : st.soil.x) x += Eigen::Vector2d(d(rng), d(rng)).normalized() * (0.49 * skin / 2);
+  st.refresh_kernel_pairs();
+  std::vector<Eigen::Vector2d> all = st.soil.x;
+  all.insert(all.end(), st.ghosts.x.begin(), st.ghosts.x.end());
+  std::size_t total = 0;
+  for (std::size_t a = 0; a < n; ++a) {
+    std::set<std::uint32_t> got;
+    for (std::uint32_t k = st.pairs.first[a]; k < st.pairs.last[a]; ++k) {
+      const std::uint32_t b = st.pairs.j[k];
+      got.insert(b);
+      const double r = (st.soil.x[a] - all[b]).norm();
+      EXPECT_DOUBLE_EQ(st.pairs.dw_over_r[k], st.kernel->dW_over_r(r));
+    }
+    EXPECT_EQ(got, brute(all, a, support)) << "particle " << a;
+    total += got.size();
+  }
+  EXPECT_EQ(st.pairs.size(), total);
+  EXPECT_GT(total, n) << "the test must exercise pairs";
 }
