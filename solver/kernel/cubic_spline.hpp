@@ -2,7 +2,6 @@
 // Cubic B-spline kernel of Monaghan & Lattanzio (1985/2005), 2D normalisation 10 / (7 pi h^2),
 // compact support 2h. Smoothing length h = (h/dx) * dx with h/dx a scene key (default 1.3).
 #include <Eigen/Core>
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -26,14 +25,15 @@ class CubicSpline {
   }
   // dW/dr / r, so that grad_a W_ab = x_ab * dW_over_r(r) with x_ab = x_a - x_b. Written in q = r/h
   // without dividing by r inside q < 1, so it is finite (-3 sigma / h^2) at r = 0. Both pieces are
-  // computed and blended arithmetically: it is evaluated once per pair and step, and a branch on q
-  // would be mispredicted for about every other pair.
+  // computed and one kept by multiplying with 0 or 1 (exact): it is evaluated once per pair and
+  // step, and a branch on q would be mispredicted for about every other pair.
   double dW_over_r(double r) const {
     const double q = r * inv_h_;
-    const double t = std::max(2.0 - q, 0.0);                                 // zero beyond the support
-    const double inner = -3.0 + 2.25 * q, outer = -0.75 * t * t / std::max(q, 1.0);
-    const double in = q < 1.0 ? 1.0 : 0.0;
-    return sigma_ * inv_h_ * inv_h_ * (outer + in * (inner - outer));
+    const double u = 2.0 - q, t = 0.5 * (u + std::abs(u));  // max(2 - q, 0), exactly
+    const double inner = -3.0 + 2.25 * q;
+    const double outer = -0.75 * t * t / (q + 1e-300);      // finite at q = 0, q itself for q > 1e-284
+    const double in = static_cast<double>(q < 1.0);
+    return sigma_ * inv_h_ * inv_h_ * (in * inner + (1.0 - in) * outer);
   }
   Eigen::Vector2d gradW(const Eigen::Vector2d& x_ab) const { return dW_over_r(x_ab.norm()) * x_ab; }
 

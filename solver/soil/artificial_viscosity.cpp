@@ -34,7 +34,7 @@ void ArtificialViscosity::forces(State& st) {
     for_each_sph_pair(st, P, a, [&](const SphNeighbour& nb, const Vec2& xab, double dwr, std::uint32_t) {
       // Approaching pairs only (v_ab . x_ab < 0); receding ones get mu = 0 and so no term. Without
       // a branch: at rest the sign of v_ab . x_ab is noise and a branch on it mostly mispredicted.
-      const double vx = std::min((va - *nb.v).dot(xab), 0.0);
+      const double w = (va - *nb.v).dot(xab), vx = 0.5 * (w - std::abs(w));  // min(w, 0), exactly
       const double mu = h * vx / (xab.squaredNorm() + eps);
       const double pi = (-alpha_ * c_ * mu + beta_ * mu * mu) / (0.5 * (rho_a + nb.rho));
       acc -= nb.m * pi * (dwr * xab);

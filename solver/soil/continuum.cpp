@@ -28,17 +28,29 @@ void SoilContinuum::initialise(State& s) {
   }
 }
 
+// Per-point factors of the pair sums, once per point instead of once per pair: the same operations
+// on the same values, so the sums are unchanged to the bit.
+template <class F>
+static void per_sph_point(const State& st, F&& f) {
+  const std::size_t ns = st.soil.size(), g0 = st.ghost_offset(), ng = st.ghosts.size();
+#pragma omp parallel for schedule(static) if(ns >= kMinParallel)
+  for (std::size_t a = 0; a < ns; ++a) f(a, st.soil.m[a], st.soil.rho[a], st.soil.s[a]);
+  for (std::size_t g = 0; g < ng; ++g) f(g0 + g, st.ghosts.m[g], st.ghosts.rho[g], st.ghosts.s[g]);
+}
+
 // grad v at particle a (eqs 10, 12): L^{ab} = sum_b (m_b/rho_b) (v_b - v_a)^a (grad_a W_ab)^b.
-void SoilContinuum::velocity_gradient(State& st) const {
+void SoilContinuum::velocity_gradient(State& st) {
   auto& soil = st.soil;
   const KernelPairs& P = current_pairs(st);
+  volume_.resize(st.ghost_offset() + st.ghosts.size());
+  per_sph_point(st, [&](std::size_t k, double m, double rho, const Stress&) { volume_[k] = m / rho; });
 #pragma omp parallel for schedule(static) if(soil.size() >= kMinParallel)
   for (std::size_t a = 0; a < soil.size(); ++a) {
     double lxx = 0, lxy = 0, lyx = 0, lyy = 0;
     const Vec2 va = soil.v[a];
-    for_each_sph_pair(st, P, a, [&](const SphNeighbour& nb, const Vec2& xab, double dwr, std::uint32_t) {
+    for_each_sph_pair(st, P, a, [&](const SphNeighbour& nb, const Vec2& xab, double dwr, std::uint32_t b) {
       const Vec2 grad = dwr * xab;
-      const Vec2 dv = (*nb.v - va) * (nb.m / nb.rho);
+      const Vec2 dv = (*nb.v - va) * volume_[b];
       lxx += dv.x() * grad.x();
       lxy += dv.x() * grad.y();
       lyx += dv.y() * grad.x();
@@ -63,17 +75,19 @@ void SoilContinuum::advance(State& st, double dt) {
 void SoilContinuum::forces(State& st) {
   auto& soil = st.soil;
   const KernelPairs& P = current_pairs(st);
+  stress_rho2_.resize(st.ghost_offset() + st.ghosts.size());
+  per_sph_point(st, [&](std::size_t k, double, double rho, const Stress& s) {
+    const double i = 1.0 / (rho * rho);
+    stress_rho2_[k] = {s.xx * i, s.yy * i, s.xy * i};
+  });
 #pragma omp parallel for schedule(static) if(soil.size() >= kMinParallel)
   for (std::size_t a = 0; a < soil.size(); ++a) {
-    const Stress& sa = soil.s[a];
-    const double ia = 1.0 / (soil.rho[a] * soil.rho[a]);
+    const Eigen::Vector3d ta = stress_rho2_[a];
     Vec2 acc = Vec2::Zero();
-    for_each_sph_pair(st, P, a, [&](const SphNeighbour& nb, const Vec2& xab, double dwr, std::uint32_t) {
+    for_each_sph_pair(st, P, a, [&](const SphNeighbour& nb, const Vec2& xab, double dwr, std::uint32_t b) {
       const Vec2 grad = dwr * xab;
-      const double ib = 1.0 / (nb.rho * nb.rho);
-      const double txx = sa.xx * ia + nb.s->xx * ib, tyy = sa.yy * ia + nb.s->yy * ib,
-                   txy = sa.xy * ia + nb.s->xy * ib;
-      acc += nb.m * Vec2(txx * grad.x() + txy * grad.y(), txy * grad.x() + tyy * grad.y());
+      const Eigen::Vector3d t = ta + stress_rho2_[b];  // (xx, yy, xy) of sigma_a / rho_a^2 + sigma_b / rho_b^2
+      acc += nb.m * Vec2(t.x() * grad.x() + t.z() * grad.y(), t.z() * grad.x() + t.y() * grad.y());
     });
     soil.a[a] += acc;
   }

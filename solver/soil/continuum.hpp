@@ -39,7 +39,9 @@ class SoilContinuum : public Effect {
   double wave_speed() const { return c_max_; }
 
  private:
-  void velocity_gradient(State& s) const;
+  void velocity_gradient(State& s);
+  std::vector<double> volume_;                 // m / rho per SPH point (State::points numbering)
+  std::vector<Eigen::Vector3d> stress_rho2_;   // (sigma_xx, sigma_yy, sigma_xy) / rho^2 per SPH point
   std::string name_;
   std::vector<std::unique_ptr<SoilLaw>> laws_;  // by scene material index (null: not soil)
   std::vector<std::vector<std::size_t>> members_;  // soil particles of each material

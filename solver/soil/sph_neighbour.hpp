@@ -29,12 +29,15 @@ inline void for_each_sph_pair(const State& st, const KernelPairs& P, std::size_t
   const Vec2 xa = st.soil.x[a];
   const std::uint32_t* pj = P.j.data();
   const double* pw = P.dw_over_r.data();
-  const SoilParticles& s = st.soil;
-  const GhostParticles& g = st.ghosts;
+  // Raw pointers: a store in f would otherwise make the compiler reload each vector's data pointer.
+  const Vec2 *sx = st.soil.x.data(), *sv = st.soil.v.data(), *gx = st.ghosts.x.data(), *gv = st.ghosts.v.data();
+  const double *sm = st.soil.m.data(), *srho = st.soil.rho.data(), *gm = st.ghosts.m.data(), *grho = st.ghosts.rho.data();
+  const Stress *ss = st.soil.s.data(), *gs = st.ghosts.s.data();
   for (std::uint32_t k = P.first[a], end = P.last[a]; k < end; ++k) {
     const std::uint32_t b = pj[k];
-    const SphNeighbour nb = b < ns ? SphNeighbour{&s.x[b], &s.v[b], s.m[b], s.rho[b], &s.s[b]}
-                                   : SphNeighbour{&g.x[b - g0], &g.v[b - g0], g.m[b - g0], g.rho[b - g0], &g.s[b - g0]};
+    const std::size_t g = b - g0;  // used only when b is an image (b >= g0)
+    const SphNeighbour nb = b < ns ? SphNeighbour{sx + b, sv + b, sm[b], srho[b], ss + b}
+                                   : SphNeighbour{gx + g, gv + g, gm[g], grho[g], gs + g};
     f(nb, Vec2(xa - *nb.x), pw[k], b);
   }
 }

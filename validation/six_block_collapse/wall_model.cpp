@@ -72,7 +72,9 @@ std::array<Block, kBlocks> blocks_of(const State& s, const std::vector<std::size
 }  // namespace
 
 Result run(const std::string& scene_path, const Inputs& inputs, const Options& opt) {
-  const sph::Scene scene = sph::parse_scene(scene_table(scene_path, inputs), scene_path);
+  auto table = scene_table(scene_path, inputs);
+  if (opt.end_time > 0) (*table)["time"].as_table()->insert_or_assign("end", opt.end_time);
+  const sph::Scene scene = sph::parse_scene(table, scene_path);
   sph::Simulation sim(scene);
   const State& st = sim.state();
   Result r;

@@ -25,6 +25,7 @@ struct Options {
   std::string vtk_dir;                 // empty: no VTK frames
   std::string series_csv;              // empty: no block time series
   std::vector<double> snapshot_after;  // s after the release: soil/block snapshots to keep
+  double end_time = 0;                 // s; 0: the scene's time.end
 };
 
 // A block's physical outline (the particle polygon grown by half its boundary spacing).

@@ -22,8 +22,12 @@ int main(int argc, char** argv) {
                   "One Latin-hypercube point of the six-block input-uncertainty study: the coarse model shall run to "
                   "rest without a guard stop; its run-out is gathered by six_block_uncertainty.");
   const auto point = wall::latin_hypercube(wall::kSamples, wall::kSeed)[static_cast<std::size_t>(index)];
+  // A point with weaker inputs can move the wall for longer than the nominal 2 s window (point 6 of
+  // this design was still moving at 2.1 s with its wall 2.7 cm further out): 6 s after the release.
+  wall::Options options;
+  options.end_time = 6.1;
   const wall::Result r = wall::run(std::string(SPH_DATA_DIR) + "/scenes/six_block_collapse_coarse.toml",
-                                   wall::with_values(point), wall::Options{});
+                                   wall::with_values(point), options);
   const std::string src = "issue 9 item 2";
   if (!r.completed) res.note("run stopped by a guard: " + r.diagnosis);
   res.add({"run completed without a guard stop", r.completed ? 1.0 : 0.0, 1.0, 1.0, "-", src, Check::at_least});
