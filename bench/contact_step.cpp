@@ -19,7 +19,7 @@ std::string scene_text(long n) {
   o << "name = \"bench_contact\"\n"
     << "effects = [\"gravity\", \"soil.drucker_prager\", \"boundary.walls\", \"stabilisation.artificial_viscosity\", "
        "\"rigid_bodies\", \"contact.soil_block\", \"contact.block_block\", \"friction\"]\n"
-    << "[domain]\nmin = [-0.1, -0.1]\nmax = [" << 3 * side << ", " << 3 * side << "]\n"
+    << "[domain]\nmin = [-0.1, -0.1]\nmax = [" << 10 * side << ", " << 3 * side << "]\n"  // room for the slump of the free face
     << "[time]\nend = 1.0\n[kernel]\nh_over_dx = 1.3\n"
     << "[[materials]]\nname = \"soil\"\ndensity = 2344.6\nyoung_modulus = 1.5e6\npoisson_ratio = 0.3\n"
     << "friction_angle = 19.8\ndilatancy_angle = 0.0\ncohesion = 0.0\n"
