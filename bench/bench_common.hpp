@@ -8,14 +8,38 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <unistd.h>
 #include <vector>
 
 namespace bench {
+
+// A 1 m square of Drucker-Prager soil on a lattice of about n particles, geostatic (K0), with a
+// fixed base and a free-slip left wall when the effects name boundary.walls; its right face is
+// free, so the soil slumps slowly and the neighbour list sees real motion. `effects` is the TOML
+// list body; a section is written only with its effect.
+inline std::string soil_lattice_scene(long n, const std::string& effects) {
+  const double side = 1.0, dx = side / std::sqrt(static_cast<double>(n));
+  std::ostringstream o;
+  o << "name = \"bench\"\neffects = [" << effects << "]\n"
+    << "[domain]\nmin = [-0.1, -0.1]\nmax = [" << 10 * side << ", " << 3 * side << "]\n"  // room for the slump of the free face
+    << "[time]\nend = 1.0\n[kernel]\nh_over_dx = 1.3\n"
+    << "[[materials]]\nname = \"soil\"\ndensity = 2344.6\nyoung_modulus = 1.5e6\npoisson_ratio = 0.3\n"
+    << "friction_angle = 19.8\ndilatancy_angle = 0.0\ncohesion = 0.0\n"
+    << "[[soil]]\nmaterial = \"soil\"\nspacing = " << dx << "\ninitial_stress = \"k0\"\n"
+    << "rectangle = { min = [0.0, 0.0], max = [" << side << ", " << side << "] }\n";
+  if (effects.find("boundary.walls") != std::string::npos)
+    o << "[[walls]]\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\ntype = \"fixed\"\n"
+      << "[[walls]]\npoint = [0.0, 0.0]\nnormal = [1.0, 0.0]\ntype = \"free_slip\"\n";
+  if (effects.find("artificial_viscosity") != std::string::npos) o << "[artificial_viscosity]\nalpha = 0.1\nbeta = 0.1\n";
+  if (effects.find("artificial_stress") != std::string::npos) o << "[artificial_stress]\nepsilon = 0.5\nn = 2.55\n";
+  return o.str();
+}
 
 inline double resident_bytes() {
   std::ifstream f("/proc/self/statm");

@@ -16,19 +16,10 @@ std::string scene_text(long n) {
   const double w = 8 * dx, hgt = 4 * dx, gap = 0.25 * dx;
   std::ostringstream o;
   o.precision(17);
-  o << "name = \"bench_contact\"\n"
-    << "effects = [\"gravity\", \"soil.drucker_prager\", \"boundary.walls\", \"stabilisation.artificial_viscosity\", "
-       "\"rigid_bodies\", \"contact.soil_block\", \"contact.block_block\", \"friction\"]\n"
-    << "[domain]\nmin = [-0.1, -0.1]\nmax = [" << 10 * side << ", " << 3 * side << "]\n"  // room for the slump of the free face
-    << "[time]\nend = 1.0\n[kernel]\nh_over_dx = 1.3\n"
-    << "[[materials]]\nname = \"soil\"\ndensity = 2344.6\nyoung_modulus = 1.5e6\npoisson_ratio = 0.3\n"
-    << "friction_angle = 19.8\ndilatancy_angle = 0.0\ncohesion = 0.0\n"
+  o << bench::soil_lattice_scene(n, "\"gravity\", \"soil.drucker_prager\", \"boundary.walls\", "
+                                    "\"stabilisation.artificial_viscosity\", \"rigid_bodies\", \"contact.soil_block\", "
+                                    "\"contact.block_block\", \"friction\"")
     << "[[materials]]\nname = \"block\"\ndensity = 2701.3\nyoung_modulus = 69e9\npoisson_ratio = 0.33\n"
-    << "[[soil]]\nmaterial = \"soil\"\nspacing = " << dx << "\ninitial_stress = \"k0\"\n"
-    << "rectangle = { min = [0.0, 0.0], max = [" << side << ", " << side << "] }\n"
-    << "[[walls]]\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\ntype = \"fixed\"\n"
-    << "[[walls]]\npoint = [0.0, 0.0]\nnormal = [1.0, 0.0]\ntype = \"free_slip\"\n"
-    << "[artificial_viscosity]\nalpha = 0.1\nbeta = 0.1\n"
     << "[contact]\ndamping_ratio = 0.5\n"
     << "[friction]\npairs = [{a = \"block\", b = \"soil\", mu = 0.56}, {a = \"block\", b = \"block\", mu = 0.62}]\n";
   int k = 0;
