@@ -103,10 +103,12 @@ int Simulation::substeps() const {
 void Simulation::compute_forces() {
   double cutoff = 0;
   for (const auto& e : effects_) cutoff = std::max(cutoff, e->interaction_radius(state_));
-  // Bodies move during the next step while this list serves their sub-steps: their travel in a step.
+  // Bodies move during the next step while this list serves their sub-steps: their travel in a
+  // step, at twice the fastest particle's speed (a contact or a release can speed a body up within
+  // the step; the soil's positions are checked exactly at the next call).
   double v2 = 0;
   for (const auto& v : state_.rigid.particles.v) v2 = std::max(v2, v.squaredNorm());
-  const double travel = std::sqrt(v2) * state_.dt;
+  const double travel = 2.0 * std::sqrt(v2) * state_.dt;
   timed("neighbour_search", [&] {
     state_.rebuild_neighbours = cutoff > 0 && skin_.stale(state_.soil.x, state_.rigid.particles.x, cutoff, travel);
     if (state_.rebuild_neighbours) state_.neighbour_skin = skin_.skin_for(cutoff, travel);
