@@ -25,7 +25,7 @@ function(vv_add_case name)
     set(C_THREADS 1)
   endif()
   set(labels ${C_KIND} ${C_TIER} ${C_LABELS})
-  add_test(NAME ${name}.run COMMAND ${C_COMMAND} --case ${name} --results ${VV_RESULTS_DIR}
+  add_test(NAME ${name}.run COMMAND ${C_COMMAND} --case ${name} --results ${VV_RESULTS_DIR} --tier ${C_TIER}
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties(${name}.run PROPERTIES LABELS "${labels}" TIMEOUT ${C_TIMEOUT}
                        FIXTURES_SETUP "vv_results;${name}_results" PROCESSORS ${C_THREADS}

@@ -39,6 +39,7 @@ CaseResults::CaseResults(int argc, char** argv, std::string kind, std::string re
     const std::string a = argv[i];
     if (a == "--case") name_ = argv[++i];
     else if (a == "--results") dir_ = argv[++i];
+    else if (a == "--tier") tier_ = argv[++i];
   }
   if (name_.empty() || dir_.empty())
     throw std::invalid_argument(std::string(argv[0]) + ": usage: --case NAME --results DIR");
@@ -85,6 +86,7 @@ int CaseResults::write() {
   nlohmann::json j = extra_;
   j["case"] = name_;
   j["kind"] = kind_;
+  if (!tier_.empty()) j["tier"] = tier_;  // the CTest tier (vv_add_case passes it); else the report infers it
   j["requirement"] = requirement_;
   j["passed"] = passed();
   j["wall_time_s"] = wall;

@@ -53,7 +53,7 @@ class CaseResults {
   int write();
 
  private:
-  std::string name_, dir_, kind_, requirement_;
+  std::string name_, dir_, kind_, requirement_, tier_;
   std::vector<Metric> metrics_;
   nlohmann::json series_ = nlohmann::json::object();
   nlohmann::json effects_ = nlohmann::json::array();
