@@ -306,6 +306,58 @@ void gci_section(Document& d, const ResultsSet& r, Plotter& plotter) {
                                                  Style::muted});
 }
 
+// ASME V&V 20-2009 per validation comparison that a case wrote ("vv20"), and the input
+// sensitivities behind its u_input ("sensitivity").
+void validation_uncertainty(Document& d, const ResultsSet& r) {
+  Section s{"vv20", "Validation uncertainty (ASME V&V 20)"};
+  s.blocks.push_back(Paragraph{
+      "Comparison error E = S - D (simulation minus experiment) against the validation uncertainty "
+      "u_val = sqrt(u_num^2 + u_input^2 + u_D^2): numerical (GCI), input (propagated scatter of the measured "
+      "inputs) and experimental (reading of the data). |E| <= u_val: the model error is not distinguishable "
+      "from zero; u_val < |E| <= 2 u_val: indicated; |E| > 2 u_val: established, delta_model ~ E."});
+  bool any = false;
+  std::vector<Section> subs;
+  const auto num = [](const nlohmann::json& v, const char* key) {
+    return v.contains(key) && v[key].is_number() ? v[key].get<double>() : std::numeric_limits<double>::quiet_NaN();
+  };
+  for (const auto& c : r.cases) {
+    if (c.vv20.is_null()) continue;
+    any = true;
+    const auto& v = c.vv20;
+    const double E = num(v, "E_m"), u_val = num(v, "u_val_m");
+    Table t{{"Quantity", "Value", "Basis"}, {}};
+    const auto cm = [](double m) { return fmt(100 * m, "%.3g") + " cm"; };
+    t.rows.push_back({{"S (simulation)"}, {cm(num(v, "S_m"))}, {v.value("S_level", "")}});
+    t.rows.push_back({{"D (experiment)"}, {cm(num(v, "D_m"))}, {""}});
+    t.rows.push_back({{"E = S - D"}, {cm(E)}, {""}});
+    t.rows.push_back({{"u_num"}, {cm(num(v, "u_num_m"))}, {v.value("u_num_basis", "")}});
+    std::string sample;
+    if (v.contains("sample") && v["sample"].is_object())
+      sample = v["sample"].value("design", "") + ", " + std::to_string(v["sample"].value("points", 0)) + " points";
+    t.rows.push_back({{"u_input"}, {cm(num(v, "u_input_m"))}, {sample}});
+    t.rows.push_back({{"u_D"}, {cm(num(v, "u_D_m"))}, {"reading of the experiment"}});
+    t.rows.push_back({{"u_val"}, {cm(u_val)}, {""}});
+    const double ratio = std::abs(E) / u_val;
+    t.rows.push_back({{"|E| / u_val"}, {fmt(ratio, "%.3g"), ratio > 2 ? Style::fail : Style::plain}, {v.value("meaning", "")}});
+    Section sub{"vv20-" + slug(c.name), c.name, 3};
+    sub.blocks.push_back(t);
+    if (c.sensitivity.is_array() && !c.sensitivity.empty()) {
+      Table st{{"Input", "Range", "Standardised regression coefficient"}, {}};
+      for (const auto& e : c.sensitivity)
+        st.rows.push_back({{e.value("input", "")},
+                           {fmt(num(e, "low"), "%.4g") + " - " + fmt(num(e, "high"), "%.4g") + (e.value("unit", "-") == "-" ? "" : " " + e.value("unit", ""))},
+                           {fmt(num(e, "src"), "%.3g")}});
+      sub.blocks.push_back(Paragraph{"Sensitivity of S to each input over its stated range (" + c.name + "):"});
+      sub.blocks.push_back(st);
+    }
+    subs.push_back(sub);
+  }
+  if (!any)
+    s.blocks.push_back(Paragraph{"No validation comparison ran (the six-block gather is in the full tier).", Style::muted});
+  d.sections.push_back(s);
+  d.sections.insert(d.sections.end(), subs.begin(), subs.end());
+}
+
 // The metrics shown with an agreement plot: those the plot names, else all of the case's.
 Table metric_table(const CaseResult& c, const std::vector<std::string>& only) {
   Table t{{"Metric", "Value", "Reference (source)", "Tolerance", "Result"}, {}};
@@ -596,6 +648,7 @@ Document build_report(const ResultsSet& r, const BaselineState& baseline, Plotte
   convergence(d, r, plotter);
   gci_section(d, r, plotter);
   agreement(d, r, plotter);
+  validation_uncertainty(d, r);
   cost(d, r, plotter);
   stability(d, r);
   effects(d, r);

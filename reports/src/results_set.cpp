@@ -219,6 +219,8 @@ CaseResult parse_case(const json& j, const std::filesystem::path& file) {
   c.hazard = r.str("hazard");
   c.bound = r.str("bound");
   if (const json* p = r.get("parameters"); p && p->is_object()) c.parameters = *p;
+  if (const json* v = r.get("vv20"); v && v->is_object()) c.vv20 = *v;
+  if (const json* v = r.get("sensitivity"); v && v->is_array()) c.sensitivity = *v;
   return c;
 }
 

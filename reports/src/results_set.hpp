@@ -61,6 +61,9 @@ struct CaseResult {
   std::vector<Study> studies;
   std::vector<PlotSpec> plots;
   nlohmann::json parameters = nlohmann::json::object();
+  // Optional: an ASME V&V 20 comparison ("vv20": S, D, E, u_num, u_input, u_D, u_val and the
+  // meaning) and the input sensitivities behind u_input ("sensitivity": input, range, SRC).
+  nlohmann::json vv20, sensitivity;
 };
 
 // A results file that could not be read: shown in the report as a failure, never skipped silently.

@@ -424,3 +424,22 @@ TEST_F(Scratch, AuditOfOneTierIgnoresTheOtherTiersCases) {
   EXPECT_NE(p.out.find("VANISHED case test_fixture_stack\n"), std::string::npos) << p.out;
   EXPECT_EQ(audit_exe({"--tier", "fast"}).exit_code, 2);  // not a tier
 }
+
+// A case's V&V 20 comparison becomes a table with E, the three uncertainties, u_val and the
+// verdict (red when |E| > 2 u_val), and its sensitivities a table of their own.
+TEST_F(Scratch, ReportShowsTheVV20ComparisonAndTheSensitivities) {
+  json c = read("test_fixture_stack");
+  c["case"] = "test_fixture_vv20";
+  c["vv20"] = {{"S_m", 0.54}, {"S_level", "fine"}, {"D_m", 0.68}, {"E_m", -0.14}, {"u_num_m", 0.003},
+               {"u_input_m", 0.02}, {"u_D_m", 0.007}, {"u_val_m", 0.0214}, {"meaning", "established"}};
+  c["sensitivity"] = json::array({{{"input", "friction_angle"}, {"low", 18.3}, {"high", 21.3}, {"unit", "deg"}, {"src", -0.76}}});
+  write("test_fixture_vv20", c);
+  ASSERT_EQ(report_exe(baseline()).exit_code, 0);
+  const std::string md = slurp(out() / "report.md");
+  const auto at = md.find("### test_fixture_vv20");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_NE(md.find("| E = S - D | -14 cm |", at), std::string::npos);
+  EXPECT_NE(md.find("| u_val | 2.14 cm |", at), std::string::npos);
+  EXPECT_NE(md.find("| \\|E\\| / u_val | **6.54** | established |", at), std::string::npos);
+  EXPECT_NE(md.find("| friction_angle | 18.3 - 21.3 deg | -0.76 |", at), std::string::npos);
+}
