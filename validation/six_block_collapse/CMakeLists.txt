@@ -17,3 +17,6 @@ vv_add_case(six_block_collapse_coarse COMMAND case_six_block_collapse --level co
 # wall does not collapse, run-out 53.9 cm against ~68 cm; red in the report.
 vv_add_case(six_block_collapse COMMAND case_six_block_collapse --level fine KIND validation TIER full TIMEOUT 14400 THREADS 2
             KNOWN_DEVIATIONS "run-out of Block No. 1 (farthest block front) vs experiment")
+# 0.125 cm (the paper's scene with every spacing halved), for the three-level GCI of the run-out
+# (six_block_uncertainty): about 8x the 0.25 cm cost, ~30 min on both cores.
+vv_add_case(six_block_collapse_finest COMMAND case_six_block_collapse --level finest KIND validation TIER full TIMEOUT 14400 THREADS 2)

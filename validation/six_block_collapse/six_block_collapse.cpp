@@ -53,18 +53,21 @@ int main(int argc, char** argv) {
   std::string level = "coarse";
   for (int i = 1; i + 1 < argc; ++i)
     if (std::string(argv[i]) == "--level") level = argv[i + 1];
-  if (level != "coarse" && level != "fine") {
-    std::fprintf(stderr, "six_block_collapse: --level must be coarse (0.5 cm) or fine (0.25 cm), got '%s'\n", level.c_str());
+  if (level != "coarse" && level != "fine" && level != "finest") {
+    std::fprintf(stderr, "six_block_collapse: --level must be coarse (0.5 cm), fine (0.25 cm) or finest (0.125 cm), got '%s'\n",
+                 level.c_str());
     return 2;
   }
-  const bool fine = level == "fine";
+  const bool fine = level == "fine";  // the paper's resolution: the judged level
   CaseResults res(argc, argv, "validation",
                   "With the paper's inputs (sect. 3-4) the final run-out of Block No. 1 (the farthest-travelling "
                   "block) shall lie within 5 % of the experiment's ~68 cm from the left-most boundary at the paper's "
                   "soil spacing of 0.25 cm; the run shall reach rest without a guard stop.");
-  const std::string scene = std::string(SPH_DATA_DIR) + (fine ? "/scenes/six_block_collapse.toml" : "/scenes/six_block_collapse_coarse.toml");
+  const std::string scene =
+      std::string(SPH_DATA_DIR) + (level == "coarse" ? "/scenes/six_block_collapse_coarse.toml" : "/scenes/six_block_collapse.toml");
 
   wall::Options opt;
+  if (level == "finest") opt.spacing_scale = 0.5;  // the paper's scene with every spacing halved: 0.125 cm
   opt.vtk_dir = res.file("vtk_" + level);
   opt.series_csv = res.file("blocks_time_" + level + ".csv");
   opt.snapshot_after = {0.0, 0.1, 0.2, 0.4};

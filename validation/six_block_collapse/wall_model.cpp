@@ -74,6 +74,16 @@ std::array<Block, kBlocks> blocks_of(const State& s, const std::vector<std::size
 Result run(const std::string& scene_path, const Inputs& inputs, const Options& opt) {
   auto table = scene_table(scene_path, inputs);
   if (opt.end_time > 0) (*table)["time"].as_table()->insert_or_assign("end", opt.end_time);
+  if (opt.spacing_scale != 1) {  // a refined level: every spacing scaled, the geometry unchanged
+    for (auto& soil : *(*table)["soil"].as_array()) {
+      auto& t = *soil.as_table();
+      t.insert_or_assign("spacing", *t["spacing"].value<double>() * opt.spacing_scale);
+    }
+    for (auto& body : *(*table)["bodies"].as_array()) {
+      auto& t = *body.as_table();
+      t.insert_or_assign("boundary_spacing", *t["boundary_spacing"].value<double>() * opt.spacing_scale);
+    }
+  }
   const sph::Scene scene = sph::parse_scene(table, scene_path);
   sph::Simulation sim(scene);
   const State& st = sim.state();

@@ -25,6 +25,7 @@ foreach(i RANGE ${last})
   list(APPEND samples_fixtures six_block_sample_${id}_results)
 endforeach()
 vv_add_case(six_block_uncertainty COMMAND case_six_block_uncertainty KIND validation TIER full)
-# The gather needs every sample and the coarse nominal run; the 0.25 cm run (hours) only orders it.
+# The gather needs every sample and the coarse nominal run; the 0.25 and 0.125 cm runs only order
+# it (without them it falls back to fewer levels and says so).
 set_tests_properties(six_block_uncertainty.run PROPERTIES FIXTURES_REQUIRED "${samples_fixtures}"
-                     DEPENDS six_block_collapse.run)
+                     DEPENDS "six_block_collapse.run;six_block_collapse_finest.run")

@@ -1,11 +1,13 @@
 // Gathers the six-block input-uncertainty sample (issue 9 item 2) and makes the ASME V&V 20-2009
 // comparison of the run-out of Block No. 1 with the experiment (item 3):
 //   E = S - D,  u_val = sqrt(u_num^2 + u_input^2 + u_D^2)
-// S the model's run-out (the 0.25 cm level when its results exist, else the coarse one, flagged),
-// D = 68 cm, u_num from the two-grid GCI (Roache) over the 0.5 / 0.25 cm levels, u_input the
-// sample's standard deviation, u_D the reading uncertainty of "~68 cm" (data/six_block/README.md).
+// S the model's run-out at the finest level that ran, D = 68 cm, u_num from the three-grid GCI
+// (Celik et al. 2008) over 0.5 / 0.25 / 0.125 cm when all ran and converge monotonically, else the
+// two-grid GCI (Roache, p = 1 assumed) of the two finest levels that ran; u_input the sample's
+// standard deviation, u_D the reading uncertainty of "~68 cm" (data/six_block/README.md).
 #include "design.hpp"
 
+#include "analysis/gci.hpp"
 #include "io/results.hpp"
 
 #include <gsl/gsl_multifit.h>
@@ -148,24 +150,45 @@ int main(int argc, char** argv) {
   }
   res.extra()["sensitivity"] = sens;
 
-  // V&V 20 comparison.
+  // V&V 20 comparison. u_num: the three-grid GCI (Celik et al. 2008) of the run-out at 0.5 / 0.25 /
+  // 0.125 cm when all three ran and converge monotonically, S then the finest level; otherwise the
+  // two-grid GCI of the two finest levels that ran, with an assumed order p = 1 and Fs = 3.
   const auto coarse = load(res.dir(), "six_block_collapse_coarse");
   const auto fine = load(res.dir(), "six_block_collapse");
+  const auto finest = load(res.dir(), "six_block_collapse_finest");
   const std::string runout = "run-out of Block No. 1 (farthest block front) vs experiment";
-  const double phi_c = metric(coarse, runout), phi_f = metric(fine, runout);
+  const double phi_c = metric(coarse, runout), phi_f = metric(fine, runout), phi_ff = metric(finest, runout);
   double u_num = NAN, S = NAN;
-  std::string s_level = "none";
-  if (std::isfinite(phi_f)) S = phi_f, s_level = "0.25 cm";
-  else if (std::isfinite(phi_c)) S = phi_c, s_level = "0.5 cm (the 0.25 cm result is missing)";
-  if (std::isfinite(phi_c) && std::isfinite(phi_f)) {
-    // Two-grid GCI (Roache): GCI_fine = Fs |phi_c - phi_f| / (r^p - 1) with the assumed p; the
-    // standard uncertainty u_num = GCI / Fs, the Richardson estimate of the fine level's error.
-    const double gci = kFs2 * std::abs(phi_c - phi_f) / (std::pow(kRatio, kOrder) - 1.0);
-    u_num = gci / kFs2;
-    res.add({"two-grid GCI of the run-out (p = 1 assumed, Fs = 3)", gci, NAN, 0, "m", "Roache (1998)", Check::info});
-  } else {
-    res.note("u_num needs the run-out at 0.5 and 0.25 cm (six_block_collapse_coarse and six_block_collapse); missing, so "
-             "u_val leaves it out and understates the validation uncertainty");
+  std::string s_level = "none", u_num_basis;
+  if (std::isfinite(phi_ff) && std::isfinite(phi_f) && std::isfinite(phi_c)) {
+    const auto g = analysis::grid_convergence_index(0.00125, 0.0025, 0.005, phi_ff, phi_f, phi_c);
+    res.extra()["gci_runout"] = analysis::gci_json(g);
+    res.add({"three-level run-out: apparent order p", g.p, NAN, 0, "-", "Celik et al. (2008)", Check::info});
+    res.add({"three-level run-out: extrapolated phi_ext21", g.phi_ext21, NAN, 0, "m", "Celik et al. (2008)", Check::info});
+    res.note("run-out at 0.5 / 0.25 / 0.125 cm: " + g.sentence);
+    if (g.convergence == analysis::Convergence::monotone && std::isfinite(g.gci_fine21)) {
+      S = phi_ff, s_level = "0.125 cm";
+      u_num = g.gci_fine21 * std::abs(phi_ff) / g.safety_factor;
+      u_num_basis = "three-grid GCI_fine21 / Fs (Celik et al. 2008), p = " + std::to_string(g.p).substr(0, 5);
+      res.add({"three-level GCI_fine21 of the run-out", g.gci_fine21 * std::abs(phi_ff), NAN, 0, "m", "Celik et al. (2008)", Check::info});
+    }
+  }
+  if (!std::isfinite(u_num)) {
+    const bool three = std::isfinite(phi_ff) && std::isfinite(phi_f);
+    const double a = three ? phi_f : phi_c, b = three ? phi_ff : phi_f;
+    if (std::isfinite(b)) S = b, s_level = three ? "0.125 cm" : "0.25 cm";
+    else if (std::isfinite(a)) S = a, s_level = "0.5 cm (the 0.25 cm result is missing)";
+    if (std::isfinite(a) && std::isfinite(b)) {
+      // Two-grid GCI (Roache): GCI_fine = Fs |phi_coarse - phi_fine| / (r^p - 1) with the assumed p;
+      // the standard uncertainty u_num = GCI / Fs, the Richardson estimate of the fine level's error.
+      const double gci = kFs2 * std::abs(a - b) / (std::pow(kRatio, kOrder) - 1.0);
+      u_num = gci / kFs2;
+      u_num_basis = "two-grid GCI, r = 2, p = 1 assumed, u_num = GCI / Fs";
+      res.add({"two-grid GCI of the run-out (p = 1 assumed, Fs = 3)", gci, NAN, 0, "m", "Roache (1998)", Check::info});
+    } else {
+      res.note("u_num needs the run-out at two levels at least (six_block_collapse_coarse and six_block_collapse); "
+               "missing, so u_val leaves it out and understates the validation uncertainty");
+    }
   }
   const double E = S - kD;
   const double u_val = std::sqrt((std::isfinite(u_num) ? u_num * u_num : 0.0) + (std::isfinite(u_input) ? u_input * u_input : 0.0) + kUD * kUD);
@@ -189,7 +212,7 @@ int main(int argc, char** argv) {
   res.note("V&V 20: " + meaning);
   res.extra()["vv20"] = {{"S_m", S}, {"S_level", s_level}, {"D_m", kD}, {"E_m", E}, {"u_num_m", u_num}, {"u_input_m", u_input},
                          {"u_D_m", kUD}, {"u_val_m", u_val}, {"meaning", meaning},
-                         {"u_num_basis", "two-grid GCI, r = 2, p = 1 assumed, u_num = GCI / Fs"},
+                         {"u_num_basis", u_num_basis},
                          {"sample", {{"points", n}, {"seed", wall::kSeed}, {"design", "Latin hypercube, uniform ranges"}}}};
   return res.write();
 }
