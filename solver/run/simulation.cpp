@@ -116,12 +116,12 @@ void Simulation::compute_forces() {
   for (auto& e : effects_) timed(e->name(), [&] { e->prepare(state_); });
   timed("neighbour_search", [&] {
     if (state_.rebuild_neighbours) {
-      state_.gather_points();
-      state_.neighbours.build(state_.points, state_.ghost_offset(), cutoff + state_.neighbour_skin);
+      state_.build_neighbours(cutoff + state_.neighbour_skin);
       skin_.built(state_.soil.x, state_.rigid.particles.x, cutoff, state_.neighbour_skin);
       state_.rebuild_neighbours = false;  // the list is current: a later prepare() refreshes fields only
+    } else {
+      state_.refresh_kernel_pairs();
     }
-    state_.refresh_kernel_pairs();
   });
   auto& acc = state_.soil.a;
 #pragma omp parallel for schedule(static) if(acc.size() >= kMinParallel)
@@ -446,7 +446,6 @@ void Simulation::save_checkpoint(const std::string& path) const {
     for (const auto& [t, k] : frames_) { ft.push_back(t); fk.push_back(k); }
     put(o, ft); put(o, fk);
     put(o, state_.ghosts.source);
-    put(o, state_.neighbour_skin);
     state_.neighbours.save(o);
     skin_.save(o);
     for (const auto& e : effects_) {
@@ -495,9 +494,9 @@ void Simulation::restore_checkpoint(const std::string& path) {
       const std::size_t n = g.source.size();
       g.x.resize(n); g.v.resize(n); g.m.resize(n); g.rho.resize(n); g.s.resize(n);
     }
-    get(in, state_.neighbour_skin);
     state_.neighbours.restore(in);
     skin_.restore(in);
+    state_.neighbour_skin = skin_.skin();  // the padding of the restored list
     for (auto& e : effects_) {
       std::string name, blob;
       get(in, name); get(in, blob);
@@ -514,7 +513,6 @@ void Simulation::restore_checkpoint(const std::string& path) {
   // end-of-step velocities, not the half-step ones they came from).
   state_.rebuild_neighbours = false;
   for (auto& e : effects_) e->prepare(state_);
-  state_.gather_points();
   state_.refresh_kernel_pairs();
   resumed_ = true;
 }
