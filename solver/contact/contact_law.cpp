@@ -16,10 +16,11 @@ ContactSide material_side(const Material& m) {
 double PairLaw::normal_stiffness(double delta) const { return 1.5 * K * std::sqrt(delta); }
 double PairLaw::shear_stiffness(double delta) const { return 4 * G_eq * std::sqrt(delta / h_eq); }  // eq. 24 / h*
 
-PairLaw pair_law(const ContactSide& a, const ContactSide& b) {
+// The material part of a law: equivalent moduli and effective mass of the two sides.
+static PairLaw material_law(const ContactSide& a, const ContactSide& b, double reach, double h_eq) {
   PairLaw l;
-  l.reach = 0.5 * (a.spacing + b.spacing);                      // eq. 19
-  l.h_eq = a.spacing * b.spacing / (a.spacing + b.spacing);
+  l.reach = reach;
+  l.h_eq = h_eq;
   l.E_eq = 1 / (a.compliance + b.compliance);
   l.G_eq = 1 / (a.shear_compliance + b.shear_compliance);
   l.K = l.E_eq / (3 * std::sqrt(l.h_eq));                       // eq. 20 per unit thickness
@@ -29,16 +30,29 @@ PairLaw pair_law(const ContactSide& a, const ContactSide& b) {
   return l;
 }
 
+PairLaw pair_law(const ContactSide& a, const ContactSide& b) {
+  return material_law(a, b, 0.5 * (a.spacing + b.spacing),        // eq. 19
+                      a.spacing * b.spacing / (a.spacing + b.spacing));
+}
+
+PairLaw surface_law(const ContactSide& particle, const ContactSide& body) {
+  // A disc of radius s/2 against a flat: R* = s/2, and h* = 2 R* (h* of pair_law is 2 R* too).
+  return material_law(particle, body, 0.5 * particle.spacing, particle.spacing);
+}
+
 ContactForce contact_force(const PairLaw& law, const ContactSide& a, const ContactSide& b,
                            const ContactParameters& p, Vec2& shear, double dt) {
-  ContactForce r;
   const Vec2 dx = a.x - b.x;
   const double d = dx.norm();
-  if (!(d < law.reach) || d == 0.0) return r;
+  if (!(d < law.reach) || d == 0.0) return {};
+  return contact_force_along(law, dx / d, law.reach - d, a.v - b.v, p, shear, dt);  // eq. 21 (sign as in the header)
+}
+
+ContactForce contact_force_along(const PairLaw& law, const Vec2& n, double delta, const Vec2& vrel,
+                                 const ContactParameters& p, Vec2& shear, double dt) {
+  ContactForce r;
+  if (!(delta > 0)) return r;
   r.active = true;
-  const Vec2 n = dx / d;
-  const double delta = law.reach - d;  // eq. 21 (sign as in DESIGN.md)
-  const Vec2 vrel = a.v - b.v;
   const double vn = vrel.dot(n);
   const double kn = law.normal_stiffness(delta);
   const double cn = 2 * p.damping_ratio * std::sqrt(law.m_eff * kn);  // eq. 22, consistent form

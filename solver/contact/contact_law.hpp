@@ -45,6 +45,9 @@ struct PairLaw {
 };
 
 PairLaw pair_law(const ContactSide& a, const ContactSide& b);
+// Surface model: a boundary or soil particle (a disc of radius spacing/2) against another body's
+// outline, locally flat: reach = s/2, h* = s (the flat's radius is infinite).
+PairLaw surface_law(const ContactSide& particle, const ContactSide& body);
 
 struct ContactParameters {
   double damping_ratio = 0;             // zeta_n
@@ -66,5 +69,9 @@ struct ContactForce {
 // friction is on; ignored otherwise. dt is the step that moved the pair to its current positions.
 ContactForce contact_force(const PairLaw& law, const ContactSide& a, const ContactSide& b,
                            const ContactParameters& p, Vec2& shear, double dt);
+// The same law for a contact whose geometry the caller found: unit normal n (pointing toward side
+// a), overlap delta (no contact unless > 0) and relative velocity v_a - v_b at the contact.
+ContactForce contact_force_along(const PairLaw& law, const Vec2& n, double delta, const Vec2& vrel,
+                                 const ContactParameters& p, Vec2& shear, double dt);
 
 }  // namespace sph

@@ -11,111 +11,33 @@
 
 namespace sph {
 
-std::string ParticleContact::name() const {
-  switch (kind_) {
-    case Kind::soil_block: return "contact.soil_block";
-    case Kind::block_block: return "contact.block_block";
-    case Kind::block_wall: return "contact.block_wall";
-  }
-  return "";
-}
-
-ParticleContact::ParticleContact(const Scene& scene, Kind kind)
-    : kind_(kind), materials_(scene.materials), soil_spacing_(scene.soil_spacing) {
-  const std::string me = name();
-  if (!scene.has_effect("rigid_bodies"))
-    throw InputError(scene.file + ": effect '" + me + "' needs the effect 'rigid_bodies' (and its [[bodies]])");
-  const auto order = [&](const std::string& e) {
-    return std::find(scene.effects.begin(), scene.effects.end(), e) - scene.effects.begin();
-  };
-  if (order("rigid_bodies") > order(me))
-    throw InputError(scene.file + ": effects lists '" + me + "' before 'rigid_bodies'; list rigid_bodies first "
-                                  "(the contact effect is set up from the bodies it builds)");
-  const std::vector<BodySpec> bodies = read_bodies(scene);
-  const auto blocks = static_cast<std::size_t>(std::count_if(bodies.begin(), bodies.end(), [](const BodySpec& b) { return b.block(); }));
-  const std::size_t walls = bodies.size() - blocks;
-  const std::string counts = "; the scene has " + std::to_string(blocks) + " block(s) and " + std::to_string(walls) +
-                             " fixed body(ies) in [[bodies]]";
-  if (kind == Kind::soil_block && (scene.soil.empty() || blocks < 1))
-    throw InputError(scene.file + ": effect '" + me + "' needs [[soil]] and at least one block (not fixed)" + counts +
-                     (scene.soil.empty() ? " and no soil" : ""));
-  if (kind == Kind::block_block && blocks < 2)
-    throw InputError(scene.file + ": effect '" + me + "' needs at least two bodies that are not fixed" + counts);
-  if (kind == Kind::block_wall && (blocks < 1 || walls < 1))
-    throw InputError(scene.file + ": effect '" + me + "' needs at least one block and one fixed body" + counts);
-
-  Keys k = scene.section("contact");
-  zeta_n_ = k.number("damping_ratio", "-", Range::non_negative());
-  zeta_s_ = k.number("tangential_damping_ratio", "-", Range::non_negative(), zeta_n_);
-  dt_factor_ = k.number("dt_factor", "-", {0.0, 1.0, true, false}, 0.2);
-  reference_overlap_ = k.number("reference_overlap", "-", {0.0, 0.5, true, false}, 0.01);
-  k.finish();
-
-  if (!scene.has_effect("friction")) return;
-  friction_.emplace(scene);
-  // Every pair of materials this effect can bring into contact needs a coefficient.
-  std::set<std::pair<int, int>> touching;
-  for (std::size_t i = 0; i < bodies.size(); ++i) {
-    if (kind == Kind::soil_block && bodies[i].block())
-      for (const auto& sb : scene.soil) touching.insert(std::minmax(sb.material, bodies[i].material));
-    for (std::size_t j = i + 1; j < bodies.size(); ++j) {
-      const bool both_blocks = bodies[i].block() && bodies[j].block();
-      const bool one_wall = bodies[i].block() != bodies[j].block();
-      if ((kind == Kind::block_block && both_blocks) || (kind == Kind::block_wall && one_wall))
-        touching.insert(std::minmax(bodies[i].material, bodies[j].material));
-    }
-  }
-  for (const auto& [a, b] : touching)
-    if (std::isnan(friction_->mu(a, b)))
-      throw InputError(scene.file + ": [friction] has no coefficient for materials \"" + materials_[a].name + "\" and \"" +
-                       materials_[b].name + "\", which can touch through '" + me + "'; add {a = \"" +
-                       materials_[a].name + "\", b = \"" + materials_[b].name + "\", mu = ...} to [friction] pairs");
-}
-
-ContactSide ParticleContact::body_side(const State& s, std::size_t body) const {
-  const RigidBody& b = s.rigid.bodies[body];
-  ContactSide side = material_side(materials_[static_cast<std::size_t>(b.material)]);
-  side.spacing = s.rigid.particles.spacing[b.first];
-  side.mass = b.particle_mass();
-  return side;
-}
-
-ContactParameters ParticleContact::parameters(int ma, int mb) const {
-  ContactParameters p;
-  p.damping_ratio = zeta_n_;
-  p.tangential_damping_ratio = zeta_s_;
-  if (friction_) {
-    p.friction = true;
-    p.mu = friction_->mu(ma, mb);
-  }
-  return p;
-}
+ParticleContact::ParticleContact(const Scene& scene, Kind kind) : setup_(scene, kind) {}
 
 void ParticleContact::initialise(State& s) {
   if (s.rigid.bodies.empty())
     throw InputError("effect '" + name() + "' found no bodies: list 'rigid_bodies' before it in effects");
   const auto& bodies = s.rigid.bodies;
   for (std::size_t i = 0; i < bodies.size(); ++i) {
-    if (kind_ == Kind::soil_block && !bodies[i].wall()) {
+    if (setup_.kind == Kind::soil_block && !bodies[i].wall()) {
       // The lightest soil particle of each material bounds the step.
-      std::vector<double> lightest(materials_.size(), std::numeric_limits<double>::infinity());
+      std::vector<double> lightest(setup_.materials.size(), std::numeric_limits<double>::infinity());
       for (std::size_t a = 0; a < s.soil.size(); ++a) {
         auto& m = lightest[static_cast<std::size_t>(s.soil.material[a])];
         m = std::min(m, s.soil.m[a]);
       }
-      for (std::size_t m = 0; m < materials_.size(); ++m)
+      for (std::size_t m = 0; m < setup_.materials.size(); ++m)
         if (std::isfinite(lightest[m])) {
-          ContactSide soil = material_side(materials_[m]);
-          soil.spacing = soil_spacing_;
+          ContactSide soil = material_side(setup_.materials[m]);
+          soil.spacing = setup_.soil_spacing;
           soil.mass = lightest[m];
-          classes_.emplace_back(soil, body_side(s, i));
+          classes_.emplace_back(soil, setup_.body_side(s, i));
         }
     }
     for (std::size_t j = i + 1; j < bodies.size(); ++j) {
       const bool both_blocks = !bodies[i].wall() && !bodies[j].wall();
       const bool one_wall = bodies[i].wall() != bodies[j].wall();
-      if ((kind_ == Kind::block_block && both_blocks) || (kind_ == Kind::block_wall && one_wall))
-        classes_.emplace_back(body_side(s, i), body_side(s, j));
+      if ((setup_.kind == Kind::block_block && both_blocks) || (setup_.kind == Kind::block_wall && one_wall))
+        classes_.emplace_back(setup_.body_side(s, i), setup_.body_side(s, j));
     }
   }
 }
@@ -130,9 +52,9 @@ double ParticleContact::stable_dt(const State&) const {
   double dt = std::numeric_limits<double>::infinity();
   for (const auto& [a, b] : classes_) {
     const PairLaw law = pair_law(a, b);
-    const double delta = std::max(max_overlap_, reference_overlap_ * law.h_eq);
-    const double k = std::max(law.normal_stiffness(delta), friction_ ? law.shear_stiffness(delta) : 0.0);
-    dt = std::min(dt, dt_factor_ * std::sqrt(law.m_eff / k));
+    const double delta = std::max(max_overlap_, setup_.reference_overlap * law.h_eq);
+    const double k = std::max(law.normal_stiffness(delta), setup_.friction ? law.shear_stiffness(delta) : 0.0);
+    dt = std::min(dt, setup_.dt_factor * std::sqrt(law.m_eff / k));
   }
   return dt;
 }
@@ -141,7 +63,7 @@ void ParticleContact::forces(State& s) {
   energy_ = 0;
   max_overlap_ = 0;
   active_ = sliding_ = 0;
-  if (kind_ == Kind::soil_block) soil_forces(s);
+  if (setup_.kind == Kind::soil_block) soil_forces(s);
   else body_pair_forces(s);
 }
 
@@ -174,19 +96,17 @@ void ParticleContact::soil_forces(State& s) {
     const auto bi = static_cast<std::size_t>(P.body[i]);
     const RigidBody& Bi = rigid.bodies[bi];
     if (Bi.wall()) continue;  // soil meets fixed walls through boundary.walls
-    ContactSide b = body_side(s, bi);
+    ContactSide b = setup_.body_side(s, bi);
     b.x = P.x[i];
     b.v = P.v[i];
     for (const std::uint32_t* it = s.neighbours.begin(ns + i); it != s.neighbours.end(ns + i); ++it) {
       const std::size_t j = *it;
       if (j >= ns) continue;
       const int mat = s.soil.material[j];
-      ContactSide a = material_side(materials_[static_cast<std::size_t>(mat)]);
-      a.spacing = soil_spacing_;
-      a.mass = s.soil.m[j];
+      ContactSide a = setup_.soil_side(s, j);
       a.x = s.soil.x[j];
       a.v = s.soil.v[j];
-      const ContactParameters p = parameters(mat, Bi.material);
+      const ContactParameters p = setup_.parameters(mat, Bi.material);
       const std::uint64_t k = key(j, ns + i);
       Vec2 shear = Vec2::Zero();
       if (p.friction)
@@ -222,11 +142,11 @@ void ParticleContact::rebuild_candidates(const State& s) {
       const std::size_t j = *it - ns;
       if (P.body[j] == P.body[i]) continue;
       const RigidBody& Bj = s.rigid.bodies[static_cast<std::size_t>(P.body[j])];
-      const bool wanted = kind_ == Kind::block_block ? (!Bj.wall() && j > i) : Bj.wall();
+      const bool wanted = setup_.kind == Kind::block_block ? (!Bj.wall() && j > i) : Bj.wall();
       if (!wanted) continue;
-      const ContactSide a = body_side(s, static_cast<std::size_t>(P.body[j])), b = body_side(s, static_cast<std::size_t>(P.body[i]));
+      const ContactSide a = setup_.body_side(s, static_cast<std::size_t>(P.body[j])), b = setup_.body_side(s, static_cast<std::size_t>(P.body[i]));
       Candidate c{static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(i), Vec2::Zero(), pair_law(a, b),
-                  parameters(Bj.material, Bi.material)};
+                  setup_.parameters(Bj.material, Bi.material)};
       if (auto f = shear_.find(key(j, i)); f != shear_.end()) c.shear = f->second;
       next.push_back(c);
     }

@@ -16,14 +16,11 @@
 // Stable step: dt <= dt_factor * sqrt(m* / k) for every class of pair that can occur, with
 // k = max(k_n, k_s) at the overlap max(largest overlap seen last step, reference_overlap * h*),
 // so the limit follows the stiffness actually reached (the Hertz tangent grows as sqrt(delta)).
-#include "contact/contact_law.hpp"
-#include "contact/friction.hpp"
-#include "rigid/body_spec.hpp"
+#include "contact/contact_setup.hpp"
 #include "run/effect.hpp"
 #include "scene/scene.hpp"
 
 #include <cstdint>
-#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -31,16 +28,16 @@ namespace sph {
 
 class ParticleContact : public Effect {
  public:
-  enum class Kind { soil_block, block_block, block_wall };
+  using Kind = ContactKind;
   ParticleContact(const Scene& scene, Kind kind);
-  std::string name() const override;
+  std::string name() const override { return setup_.name(); }
   void initialise(State& s) override;
   void forces(State& s) override;
   double interaction_radius(const State& s) const override;
   double stable_dt(const State& s) const override;
   double potential_energy(const State&) const override { return energy_; }
   // Block-block and block-wall contacts (aluminium on aluminium) are sub-cycled with the bodies.
-  bool fast() const override { return kind_ != Kind::soil_block; }
+  bool fast() const override { return setup_.kind != Kind::soil_block; }
   void save(std::ostream& o) const override;   // the tangential springs and the overlap the step saw
   void restore(std::istream& i) override;
 
@@ -49,18 +46,12 @@ class ParticleContact : public Effect {
   std::size_t sliding_pairs() const { return sliding_; }
 
  private:
-  ContactSide body_side(const State& s, std::size_t body) const;
   void soil_forces(State& s);
   void body_pair_forces(State& s);
   void rebuild_candidates(const State& s);
   std::uint64_t key(std::size_t a, std::size_t b) const { return (static_cast<std::uint64_t>(a) << 32) | b; }
-  ContactParameters parameters(int material_a, int material_b) const;
 
-  Kind kind_;
-  double zeta_n_ = 0, zeta_s_ = 0, dt_factor_ = 0.2, reference_overlap_ = 0.01;
-  std::vector<Material> materials_;
-  std::optional<FrictionTable> friction_;
-  double soil_spacing_ = 0;
+  ContactSetup setup_;
   std::vector<std::pair<ContactSide, ContactSide>> classes_;  // one per kind of pair that can occur
   std::unordered_map<std::uint64_t, Vec2> shear_;             // eq. 25 per pair (soil pairs; saved state)
   struct Candidate {

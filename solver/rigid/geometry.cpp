@@ -75,4 +75,62 @@ double shortest_edge(const std::vector<Vec2>& p) {
   return s;
 }
 
+OutlinePoint nearest_on_outline(const std::vector<Vec2>& p, const Vec2& q) {
+  const std::size_t n = p.size();
+  OutlinePoint best;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  bool inside = true;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2& a = p[k];
+    const Vec2 e = p[(k + 1) % n] - a, r = q - a;
+    if (cross(e, r) <= 0.0) inside = false;  // on or right of a counter-clockwise edge: outside
+    const double t = std::clamp(r.dot(e) / e.squaredNorm(), 0.0, 1.0);
+    const Vec2 c = a + t * e;
+    if (const double d2 = (q - c).squaredNorm(); d2 < best_d2) {
+      best_d2 = d2;
+      best.point = c;
+      best.normal = Vec2(e.y(), -e.x()).normalized();  // outward for counter-clockwise
+    }
+  }
+  const double d = std::sqrt(best_d2);
+  if (inside) {
+    best.distance = -d;
+  } else {
+    best.distance = d;
+    if (d > 0) best.normal = (q - best.point) / d;  // a vertex's normal where the nearest feature is one
+  }
+  return best;
+}
+
+double outline_cover(const std::vector<Vec2>& p, const std::vector<Vec2>& points) {
+  // Sampled finely enough (64 points an edge) that the maximum is found to well under 1 % of a
+  // spacing for the edges a body's spacing can resolve; vertices are sampled exactly.
+  double worst = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const Vec2& a = p[k];
+    const Vec2 e = p[(k + 1) % p.size()] - a;
+    for (int i = 0; i < 64; ++i) {
+      const Vec2 x = a + e * (i / 64.0);
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const auto& y : points) nearest = std::min(nearest, (x - y).norm());
+      worst = std::max(worst, nearest);
+    }
+  }
+  return worst;
+}
+
+double penetration_depth(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  double depth = std::numeric_limits<double>::infinity();
+  for (const auto* poly : {&a, &b})
+    for (std::size_t k = 0; k < poly->size(); ++k) {
+      const Vec2 e = (*poly)[(k + 1) % poly->size()] - (*poly)[k];
+      const Vec2 axis = Vec2(e.y(), -e.x()).normalized();
+      double alo = std::numeric_limits<double>::infinity(), ahi = -alo, blo = alo, bhi = -alo;
+      for (const auto& x : a) alo = std::min(alo, x.dot(axis)), ahi = std::max(ahi, x.dot(axis));
+      for (const auto& x : b) blo = std::min(blo, x.dot(axis)), bhi = std::max(bhi, x.dot(axis));
+      depth = std::min(depth, std::min(ahi, bhi) - std::max(alo, blo));
+    }
+  return depth;
+}
+
 }  // namespace sph

@@ -29,4 +29,19 @@ std::vector<Vec2> inset(const std::vector<Vec2>& polygon, double d);
 // The shortest edge: a spacing above it cannot resolve the outline.
 double shortest_edge(const std::vector<Vec2>& polygon);
 
+// The nearest point of a convex counter-clockwise outline to q (same frame). distance is signed:
+// positive outside, negative inside; normal is the outward unit normal there (q - point over the
+// distance outside, where the nearest feature may be a vertex; the nearest edge's normal inside).
+struct OutlinePoint {
+  double distance = 0;
+  Vec2 point = Vec2::Zero(), normal = Vec2::Zero();
+};
+OutlinePoint nearest_on_outline(const std::vector<Vec2>& polygon, const Vec2& q);
+// The largest distance from a point of the outline to the nearest of the points (a body's
+// boundary particles): a particle within r of the outline is within r + this of one of them.
+double outline_cover(const std::vector<Vec2>& polygon, const std::vector<Vec2>& points);
+// Depth of the overlap of two convex counter-clockwise polygons (same frame) by separating axes:
+// the smallest overlap of their projections on every edge normal; <= 0 when they are apart.
+double penetration_depth(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
+
 }  // namespace sph

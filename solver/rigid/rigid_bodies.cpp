@@ -32,6 +32,7 @@ void RigidBodiesEffect::initialise(State& s) {
       const double rad = 0.5 * spec.disc_diameter;
       b.mass = density_[k] * std::numbers::pi * rad * rad;
       b.inertia = 0.5 * b.mass * rad * rad;
+      b.disc_radius = rad;
       local = {Vec2::Zero()};
     } else {
       const MassProperties m = mass_properties(spec.outline);  // outline is centred: centroid 0

@@ -22,6 +22,7 @@ struct RigidBody {
   bool fixed = false;            // walls and held bodies do not move
   double release_time = std::numeric_limits<double>::infinity();  // a held body moves from this time on
   std::vector<Vec2> outline;     // polygon vertices relative to com in the body frame
+  double disc_radius = 0;        // > 0 for a disc (its outline is then a polygon for pictures only)
   std::size_t first = 0, count = 0;  // its boundary particles
   bool moving(double t) const { return !fixed || t >= release_time; }
   // A wall never moves (fixed, never released): contacts treat it as infinitely heavy.
@@ -52,6 +53,14 @@ struct RigidBodies {
     particles.f[i] += f;
     RigidBody& b = bodies[static_cast<std::size_t>(particles.body[i])];
     const Vec2 r = particles.x[i] - b.com;
+    (fast ? b.force_fast : b.force) += f;
+    (fast ? b.torque_fast : b.torque) += r.x() * f.y() - r.y() * f.x();
+  }
+  // A force applied at a point of a body that is not one of its particles (the contact point on
+  // an outline): force and torque only.
+  void add_force_at(std::size_t body, const Vec2& point, const Vec2& f) {
+    RigidBody& b = bodies[body];
+    const Vec2 r = point - b.com;
     (fast ? b.force_fast : b.force) += f;
     (fast ? b.torque_fast : b.torque) += r.x() * f.y() - r.y() * f.x();
   }

@@ -3,6 +3,7 @@
 #include "boundary/mirror_walls.hpp"
 #include "contact/friction.hpp"
 #include "contact/particle_contact.hpp"
+#include "contact/surface_contact.hpp"
 #include "boundary/periodic.hpp"
 #include "core/error.hpp"
 #include "forces/damping.hpp"
@@ -22,6 +23,13 @@ static std::unique_ptr<Effect> make(const Scene& s) {
   return std::make_unique<T>(s);
 }
 
+// [contact] model picks the paper's particle-particle contact or the particle-outline one.
+template <ContactKind K>
+static std::unique_ptr<Effect> make_contact(const Scene& s) {
+  if (contact_model(s, K) == ContactModel::surface) return std::make_unique<SurfaceContact>(s, K);
+  return std::make_unique<ParticleContact>(s, K);
+}
+
 const std::map<std::string, EffectEntry>& effect_registry() {
   static const std::map<std::string, EffectEntry> registry = {
       {"gravity", {"body force g on soil and moving bodies ([gravity] vector)", {"gravity"}, make<Gravity>}},
@@ -38,18 +46,12 @@ const std::map<std::string, EffectEntry>& effect_registry() {
       {"damping", {"viscous damping for settling phases", {"damping"}, make<Damping>}},
       {"rigid_bodies", {"rigid blocks and walls of boundary particles, eqs 14-18 ([[bodies]])", {"bodies"},
                         make<RigidBodiesEffect>}},
-      {"contact.soil_block", {"soft contact soil - body particles, eqs 19-27 ([contact])", {"contact"},
-                              [](const Scene& s) -> std::unique_ptr<Effect> {
-                                return std::make_unique<ParticleContact>(s, ParticleContact::Kind::soil_block);
-                              }}},
-      {"contact.block_block", {"soft contact between blocks, eqs 19-27 ([contact])", {"contact"},
-                               [](const Scene& s) -> std::unique_ptr<Effect> {
-                                 return std::make_unique<ParticleContact>(s, ParticleContact::Kind::block_block);
-                               }}},
-      {"contact.block_wall", {"soft contact block - fixed body, eqs 19-27 ([contact])", {"contact"},
-                              [](const Scene& s) -> std::unique_ptr<Effect> {
-                                return std::make_unique<ParticleContact>(s, ParticleContact::Kind::block_wall);
-                              }}},
+      {"contact.soil_block", {"soft contact soil - body, eqs 19-27, particle or surface model ([contact])", {"contact"},
+                              make_contact<ContactKind::soil_block>}},
+      {"contact.block_block", {"soft contact between blocks, eqs 19-27, particle or surface model ([contact])",
+                               {"contact"}, make_contact<ContactKind::block_block>}},
+      {"contact.block_wall", {"soft contact block - fixed body, eqs 19-27, particle or surface model ([contact])",
+                              {"contact"}, make_contact<ContactKind::block_wall>}},
       {"friction", {"Coulomb friction per material pair for the contact effects, eqs 23-27 ([friction])",
                     {"friction"}, make<Friction>}},
       {"boundary.periodic", {"periodic soil box by shifted ghost particles ([periodic])", {"periodic"}, make<PeriodicBox>}},

@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/binary.hpp"
+#include "io/bodies_csv.hpp"
 #include "io/vtk_output.hpp"
 #include "rigid/rigid_bodies.hpp"
 #include "run/effect_registry.hpp"
@@ -337,6 +338,11 @@ nlohmann::json Simulation::summary(const std::string& status, const std::string&
   j["energies_J_per_m"] = energies();
   j["particles"] = {{"soil", state_.soil.size()}, {"boundary", state_.rigid.particles.size()},
                     {"ghosts", state_.ghosts.size()}, {"bodies", state_.rigid.bodies.size()}};
+  nlohmann::json bodies = nlohmann::json::array();
+  for (const auto& b : state_.rigid.bodies)
+    bodies.push_back({{"name", b.name}, {"centre_m", {b.com.x(), b.com.y()}}, {"angle_rad", b.angle},
+                      {"velocity_m_per_s", {b.vel.x(), b.vel.y()}}, {"angular_velocity_rad_per_s", b.omega}});
+  if (!bodies.empty()) j["bodies"] = bodies;
   const double psteps = static_cast<double>(state_.step) *
                         static_cast<double>(state_.soil.size() + state_.rigid.particles.size());
   j["particle_steps_per_s"] = wall_ > 0 ? psteps / wall_ : 0.0;
@@ -347,6 +353,12 @@ nlohmann::json Simulation::run(const RunOptions& opt) {
   const double end = opt.end_time >= 0 ? opt.end_time : scene_.end_time;
   std::unique_ptr<FrameWriter> frames;
   if (!opt.out_dir.empty() && scene_.write_vtk) frames = std::make_unique<FrameWriter>(opt.out_dir, frames_);
+  std::unique_ptr<BodiesCsv> bodies;
+  if (!opt.out_dir.empty() && !state_.rigid.empty()) bodies = std::make_unique<BodiesCsv>(opt.out_dir, resumed_);
+  auto output = [&] {
+    if (frames) frames->write(state_, scene_);
+    if (bodies) bodies->write(state_);
+  };
   auto write_summary = [&](const nlohmann::json& j) {
     if (opt.out_dir.empty()) return;
     write_atomically((std::filesystem::path(opt.out_dir) / "summary.json").string(),
@@ -373,15 +385,15 @@ nlohmann::json Simulation::run(const RunOptions& opt) {
   } restore_signals{opt.handle_signals};
   try {
     if (!resumed_) {
-      if (frames) frames->write(state_, scene_);
+      output();
       next_frame = state_.t + cadence;
     }
     // Stop within half a step of the end time rather than overshoot by a full one.
     while (state_.t + 0.5 * state_.dt < end) {
       step();
       if (opt.probe) opt.probe(*this);
-      if (frames && state_.t + 0.5 * state_.dt >= next_frame) {
-        frames->write(state_, scene_);
+      if ((frames || bodies) && state_.t + 0.5 * state_.dt >= next_frame) {
+        output();
         next_frame += cadence;
       }
       progress.update(state_.t, state_.step);
@@ -399,6 +411,7 @@ nlohmann::json Simulation::run(const RunOptions& opt) {
       }
     }
     if (frames && frames->last_time() < state_.t) frames->write(state_, scene_);
+    if (bodies && bodies->last_time() < state_.t) bodies->write(state_);
   } catch (const RunAborted& e) {
     wall_ = clock();
     progress.finish();

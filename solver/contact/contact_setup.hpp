@@ -1,0 +1,52 @@
+#pragma once
+// What the two contact models (contact/particle_contact.hpp, contact/surface_contact.hpp) share:
+// the [contact] table, the checks of a contact effect against the scene (the bodies it needs, a
+// friction coefficient for every pair of materials it can bring together), a body's contact side,
+// the per-pair parameters and which pairs of bodies a kind of contact covers.
+#include "contact/contact_law.hpp"
+#include "contact/friction.hpp"
+#include "rigid/rigid_body.hpp"
+#include "run/state.hpp"
+#include "scene/scene.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sph {
+
+enum class ContactKind { soil_block, block_block, block_wall };
+// particles: the paper's model, boundary particle against particle (eqs 19-27);
+// surface: a particle against the other body's outline, with the same law.
+enum class ContactModel { particles, surface };
+
+std::string contact_effect_name(ContactKind kind);
+// The model a scene asks for one kind: [contact] <kind>_model (e.g. block_block_model), else
+// [contact] model, else particles.
+ContactModel contact_model(const Scene& scene, ContactKind kind);
+
+class ContactSetup {
+ public:
+  ContactSetup(const Scene& scene, ContactKind kind);  // reads [contact] and checks the scene
+
+  ContactKind kind;
+  ContactModel model = ContactModel::particles;
+  double zeta_n = 0, zeta_s = 0, dt_factor = 0.2, reference_overlap = 0.01;
+  std::vector<Material> materials;
+  std::optional<FrictionTable> friction;
+  double soil_spacing = 0;
+
+  std::string name() const { return contact_effect_name(kind); }
+  // Material, spacing and per-particle mass of one body's boundary particles (kinematics zero).
+  ContactSide body_side(const State& s, std::size_t body) const;
+  // The same for a soil particle.
+  ContactSide soil_side(const State& s, std::size_t particle) const;
+  ContactParameters parameters(int material_a, int material_b) const;
+  // True when this kind of contact acts between bodies a and b (two blocks; a block and a wall).
+  bool covers(const RigidBody& a, const RigidBody& b) const;
+  // For soil_block: the bodies soil can touch through it (not walls: soil meets those through
+  // boundary.walls, which a second, contact, support would double).
+  bool covers_soil(const RigidBody& b) const { return kind == ContactKind::soil_block && !b.wall(); }
+};
+
+}  // namespace sph

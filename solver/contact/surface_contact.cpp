@@ -1,0 +1,236 @@
+#include "contact/surface_contact.hpp"
+
+#include "core/error.hpp"
+#include "io/binary.hpp"
+#include "rigid/geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace sph {
+
+SurfaceContact::SurfaceContact(const Scene& scene, ContactKind kind) : setup_(scene, kind) {}
+
+double SurfaceContact::pass_weight(const RigidBody& a, std::size_t ia, const RigidBody& b, std::size_t ib) const {
+  if (b.disc_radius > 0) return a.disc_radius > 0 && ia < ib ? 1.0 : 0.0;  // two discs: one pass
+  if (a.disc_radius > 0) return 1.0;                                       // a disc on a polygon
+  return 0.5;                                                              // two polygons: both passes
+}
+
+void SurfaceContact::initialise(State& s) {
+  const auto& bodies = s.rigid.bodies;
+  if (bodies.empty()) throw InputError("effect '" + name() + "' found no bodies: list 'rigid_bodies' before it in effects");
+  cover_.assign(bodies.size(), 0.0);
+  for (std::size_t b = 0; b < bodies.size(); ++b)
+    if (bodies[b].disc_radius == 0) {
+      const auto& P = s.rigid.particles;
+      const std::vector<Vec2> local(P.local.begin() + static_cast<std::ptrdiff_t>(bodies[b].first),
+                                    P.local.begin() + static_cast<std::ptrdiff_t>(bodies[b].first + bodies[b].count));
+      cover_[b] = outline_cover(bodies[b].outline, local);
+    }
+  // A particle of side `src` against body b's outline: the law and the search radius it needs.
+  auto add = [&](const ContactSide& src, std::size_t b) {
+    const ContactSide tgt = setup_.body_side(s, b);
+    const bool disc = bodies[b].disc_radius > 0;
+    laws_.push_back(disc ? pair_law(src, tgt) : surface_law(src, tgt));
+    radius_ = std::max(radius_, laws_.back().reach + cover_[b]);
+  };
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    if (setup_.covers_soil(bodies[i])) {
+      // The lightest soil particle of each material bounds the step.
+      std::vector<double> lightest(setup_.materials.size(), std::numeric_limits<double>::infinity());
+      for (std::size_t a = 0; a < s.soil.size(); ++a) {
+        auto& m = lightest[static_cast<std::size_t>(s.soil.material[a])];
+        m = std::min(m, s.soil.m[a]);
+      }
+      for (std::size_t m = 0; m < setup_.materials.size(); ++m)
+        if (std::isfinite(lightest[m])) {
+          ContactSide soil = material_side(setup_.materials[m]);
+          soil.spacing = setup_.soil_spacing;
+          soil.mass = lightest[m];
+          add(soil, i);
+        }
+    }
+    for (std::size_t j = 0; j < bodies.size(); ++j)
+      if (j != i && setup_.covers(bodies[i], bodies[j]) && pass_weight(bodies[i], i, bodies[j], j) > 0)
+        add(setup_.body_side(s, i), j);
+  }
+}
+
+double SurfaceContact::interaction_radius(const State&) const { return radius_; }
+
+double SurfaceContact::stable_dt(const State&) const {
+  double dt = std::numeric_limits<double>::infinity();
+  for (const auto& law : laws_) {
+    const double delta = std::max(max_overlap_, setup_.reference_overlap * law.h_eq);
+    const double k = std::max(law.normal_stiffness(delta), setup_.friction ? law.shear_stiffness(delta) : 0.0);
+    dt = std::min(dt, setup_.dt_factor * std::sqrt(law.m_eff / k));
+  }
+  return dt;
+}
+
+// Candidates from the current neighbour list: a particle within the search radius of one of a
+// body's particles may touch that body's outline before the list is rebuilt.
+void SurfaceContact::rebuild(const State& s) {
+  for (const auto& c : candidates_)
+    if (c.shear.squaredNorm() > 0) shear_[key(c.particle, c.body)] = c.shear;
+  const auto& bodies = s.rigid.bodies;
+  const BoundaryParticles& P = s.rigid.particles;
+  const std::size_t ns = s.boundary_offset(), ghosts = s.ghost_offset();
+  const bool soil = setup_.kind == ContactKind::soil_block;
+  std::vector<std::uint64_t> found;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const auto bi = static_cast<std::size_t>(P.body[i]);
+    const RigidBody& Bi = bodies[bi];
+    if (Bi.wall() || (soil && !setup_.covers_soil(Bi))) continue;
+    for (const std::uint32_t* it = s.neighbours.begin(ns + i); it != s.neighbours.end(ns + i); ++it) {
+      if (soil) {
+        if (*it < ns) found.push_back(key(*it, bi));
+        continue;
+      }
+      if (*it < ns || *it >= ghosts) continue;
+      const std::size_t j = *it - ns;
+      const auto bj = static_cast<std::size_t>(P.body[j]);
+      if (bj == bi || !setup_.covers(Bi, bodies[bj])) continue;
+      if (pass_weight(Bi, bi, bodies[bj], bj) > 0) found.push_back(key(i, bj));
+      if (pass_weight(bodies[bj], bj, Bi, bi) > 0) found.push_back(key(j, bi));
+    }
+  }
+  std::sort(found.begin(), found.end());
+  found.erase(std::unique(found.begin(), found.end()), found.end());
+  std::vector<Candidate> next;
+  next.reserve(found.size());
+  for (const std::uint64_t k : found) {
+    const auto p = static_cast<std::uint32_t>(k >> 32), b = static_cast<std::uint32_t>(k & 0xffffffffu);
+    const RigidBody& B = bodies[b];
+    ContactSide src;
+    int material = 0;
+    double weight = 1;
+    if (soil) {
+      src = setup_.soil_side(s, p);
+      material = s.soil.material[p];
+    } else {
+      const auto bp = static_cast<std::size_t>(P.body[p]);
+      src = setup_.body_side(s, bp);
+      material = bodies[bp].material;
+      weight = pass_weight(bodies[bp], bp, B, b);
+    }
+    const ContactSide tgt = setup_.body_side(s, b);
+    Candidate c{p, b, weight, B.disc_radius > 0 ? pair_law(src, tgt) : surface_law(src, tgt),
+                setup_.parameters(material, B.material), Vec2::Zero()};
+    if (auto f = shear_.find(k); f != shear_.end()) c.shear = f->second;
+    next.push_back(c);
+  }
+  candidates_.swap(next);
+  shear_.clear();
+  generation_ = s.neighbours.generation();
+  built_ = true;
+}
+
+// Guard 'through a block': a particle whose centre is inside another body's outline has an
+// overlap of more than its radius, which a sound step never allows.
+[[noreturn]] static void through(const State& s, const std::string& what, const Vec2& x, const RigidBody& b) {
+  std::ostringstream m;
+  m << "guard 'through a block': " << what << " at (" << x.x() << ", " << x.y() << ") m is inside body '" << b.name
+    << "' at t = " << s.t << " s; likely cause: an impact too fast for the time step (lower time.cfl or [contact] dt_factor)";
+  throw RunAborted(m.str());
+}
+
+void SurfaceContact::forces(State& s) {
+  energy_ = 0;
+  max_overlap_ = 0;
+  active_ = 0;
+  if (!built_ || s.neighbours.generation() != generation_) rebuild(s);
+  RigidBodies& rigid = s.rigid;
+  BoundaryParticles& P = rigid.particles;
+  const bool soil = setup_.kind == ContactKind::soil_block;
+  for (auto& c : candidates_) {
+    const RigidBody& B = rigid.bodies[c.body];
+    const Vec2 x = soil ? s.soil.x[c.particle] : P.x[c.particle];
+    const Vec2 v = soil ? s.soil.v[c.particle] : P.v[c.particle];
+    ContactForce f;
+    Vec2 point;
+    if (B.disc_radius > 0) {
+      // A disc's outline is a circle about its one particle: the particle model's pair exactly.
+      ContactSide a, b;
+      a.x = x;
+      a.v = v;
+      b.x = P.x[B.first];
+      b.v = P.v[B.first];
+      f = contact_force(c.law, a, b, c.parameters, c.shear, s.dt);
+      point = b.x;
+    } else {
+      const double co = std::cos(B.angle), sn = std::sin(B.angle);
+      const Vec2 d = x - B.com;
+      const OutlinePoint o = nearest_on_outline(B.outline, Vec2(co * d.x() + sn * d.y(), -sn * d.x() + co * d.y()));
+      const double delta = c.law.reach - o.distance;
+      if (!(delta > 0)) {
+        c.shear.setZero();  // apart: the history is dropped
+        continue;
+      }
+      if (o.distance < 0)
+        through(s, soil ? "soil particle " + std::to_string(s.soil.id[c.particle])
+                        : "a particle of body '" + rigid.bodies[static_cast<std::size_t>(P.body[c.particle])].name + "'",
+                x, B);
+      const Vec2 n(co * o.normal.x() - sn * o.normal.y(), sn * o.normal.x() + co * o.normal.y());
+      const Vec2 r(co * o.point.x() - sn * o.point.y(), sn * o.point.x() + co * o.point.y());
+      point = B.com + r;
+      const Vec2 vb = B.vel + B.omega * Vec2(-r.y(), r.x());  // eq. 18 at the contact point
+      f = contact_force_along(c.law, n, delta, v - vb, c.parameters, c.shear, s.dt);
+    }
+    if (!f.active) {
+      c.shear.setZero();
+      continue;
+    }
+    ++active_;
+    energy_ += c.weight * f.energy;
+    max_overlap_ = std::max(max_overlap_, f.overlap);
+    const Vec2 F = c.weight * f.on_a;
+    if (soil) {
+      s.soil.a[c.particle] += F / s.soil.m[c.particle];  // f_ext of eq. 2
+    } else if (B.disc_radius > 0) {
+      rigid.add_force(c.particle, F);
+    } else {
+      P.f[c.particle] += F;
+      rigid.add_force_at(static_cast<std::size_t>(P.body[c.particle]), point, F);
+    }
+    if (B.disc_radius > 0) rigid.add_force(B.first, -F);
+    else rigid.add_force_at(c.body, point, -F);
+  }
+}
+
+void SurfaceContact::save(std::ostream& o) const {
+  std::vector<std::uint64_t> keys;
+  std::vector<Vec2> values;
+  for (const auto& [k, v] : shear_) {
+    keys.push_back(k);
+    values.push_back(v);
+  }
+  for (const auto& c : candidates_)
+    if (c.shear.squaredNorm() > 0) {
+      keys.push_back(key(c.particle, c.body));
+      values.push_back(c.shear);
+    }
+  binary::put(o, keys);
+  binary::put(o, values);
+  binary::put(o, max_overlap_);
+  binary::put(o, energy_);
+}
+
+void SurfaceContact::restore(std::istream& i) {
+  std::vector<std::uint64_t> keys;
+  std::vector<Vec2> values;
+  binary::get(i, keys);
+  binary::get(i, values);
+  binary::get(i, max_overlap_);
+  binary::get(i, energy_);
+  if (keys.size() != values.size()) throw std::runtime_error("checkpoint is corrupt (contact history)");
+  shear_.clear();
+  candidates_.clear();
+  built_ = false;  // rebuilt from shear_ with the restored neighbour list
+  for (std::size_t k = 0; k < keys.size(); ++k) shear_.emplace(keys[k], values[k]);
+}
+
+}  // namespace sph
