@@ -50,9 +50,15 @@ std::string picture(CaseResults& res, const std::string& stem, const std::string
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string level = "coarse";
-  for (int i = 1; i + 1 < argc; ++i)
+  std::string level = "coarse", contact;
+  for (int i = 1; i + 1 < argc; ++i) {
     if (std::string(argv[i]) == "--level") level = argv[i + 1];
+    if (std::string(argv[i]) == "--contact") contact = argv[i + 1];
+  }
+  if (!contact.empty() && contact != "particles" && contact != "surface") {
+    std::fprintf(stderr, "six_block_collapse: --contact must be particles or surface, got '%s'\n", contact.c_str());
+    return 2;
+  }
   if (level != "coarse" && level != "fine" && level != "finest") {
     std::fprintf(stderr, "six_block_collapse: --level must be coarse (0.5 cm), fine (0.25 cm) or finest (0.125 cm), got '%s'\n",
                  level.c_str());
@@ -67,6 +73,7 @@ int main(int argc, char** argv) {
       std::string(SPH_DATA_DIR) + (level == "coarse" ? "/scenes/six_block_collapse_coarse.toml" : "/scenes/six_block_collapse.toml");
 
   wall::Options opt;
+  opt.contact_model = contact;
   if (level == "finest") opt.spacing_scale = 0.5;  // the paper's scene with every spacing halved: 0.125 cm
   opt.vtk_dir = res.file("vtk_" + level);
   opt.series_csv = res.file("blocks_time_" + level + ".csv");
@@ -150,6 +157,6 @@ int main(int argc, char** argv) {
                                {"release_time_s", r.t_release}, {"failure_strain", wall::kFailureStrain},
                                {"failure_zone", {{"area_m2", r.failure_area}, {"x0_min_m", r.failure_x0_min},
                                                  {"x0_max_m", r.failure_x0_max}, {"y0_max_m", r.failure_y0_max}}},
-                               {"scene", scene}};
+                               {"scene", scene}, {"contact_model", contact.empty() ? "scene's (particles)" : contact}};
   return res.write();
 }

@@ -74,6 +74,7 @@ std::array<Block, kBlocks> blocks_of(const State& s, const std::vector<std::size
 Result run(const std::string& scene_path, const Inputs& inputs, const Options& opt) {
   auto table = scene_table(scene_path, inputs);
   if (opt.end_time > 0) (*table)["time"].as_table()->insert_or_assign("end", opt.end_time);
+  if (!opt.contact_model.empty()) (*table)["contact"].as_table()->insert_or_assign("model", opt.contact_model);
   if (opt.spacing_scale != 1) {  // a refined level: every spacing scaled, the geometry unchanged
     for (auto& soil : *(*table)["soil"].as_array()) {
       auto& t = *soil.as_table();

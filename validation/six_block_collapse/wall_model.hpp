@@ -27,6 +27,7 @@ struct Options {
   std::vector<double> snapshot_after;  // s after the release: soil/block snapshots to keep
   double end_time = 0;                 // s; 0: the scene's time.end
   double spacing_scale = 1;            // multiplies the soil spacing and every body's boundary spacing
+  std::string contact_model;           // "particles" or "surface" for every contact kind; empty: the scene's
 };
 
 // A block's physical outline (the particle polygon grown by half its boundary spacing).

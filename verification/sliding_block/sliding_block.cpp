@@ -1,4 +1,4 @@
-// Case V3: sliding block (VV-CASES.md, README.md here). A rigid block of boundary particles on a
+// Case V3: sliding block (README.md here). A rigid block of boundary particles on a
 // fixed plane of boundary particles, friction mu = 0.6 (effects rigid_bodies, contact.block_wall,
 // friction). The plane stays horizontal and gravity is rotated by theta, so the slope direction is
 // +x and the travelled distance is the com's x displacement.
@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -36,16 +37,21 @@ struct Setup {
   double v0 = 0;          // initial speed along +x
   double end = 0;         // s
   double zeta = kZeta;    // contact damping ratio
+  std::string model = "particles";  // [contact] model
 };
 
 std::string scene(const Setup& c) {
   // Particle rows sit half a spacing inside the outlines, so with the outlines touching the rows
   // are one reach (s_b + s_w)/2 apart: start the block's outline at y = 0 less the static overlap
   // of an aligned row (n K delta^1.5 = M g cos theta), so the normal settling transient is small.
+  // Surface model: the block's n bottom particles and the base's W/s_base particles under it
+  // meet the other outline, each pass at weight 1/2, with h* = its own spacing.
   const double hs = c.s_block * c.s_base / (c.s_block + c.s_base);
   const double Es = E / (2 * (1 - nu * nu)), K = Es / (3 * std::sqrt(hs));
   const double n = W / c.s_block + 1, M = rho * W * H;
-  const double delta = std::pow(M * g * std::cos(c.theta) / (n * K), 2.0 / 3.0);
+  const double nK = c.model == "surface" ? 0.5 * (n * Es / (3 * std::sqrt(c.s_block)) + W / c.s_base * Es / (3 * std::sqrt(c.s_base)))
+                                         : n * K;
+  const double delta = std::pow(M * g * std::cos(c.theta) / nK, 2.0 / 3.0);
   const double y0 = -delta;
   std::ostringstream o;
   o.precision(17);
@@ -54,7 +60,7 @@ std::string scene(const Setup& c) {
     << "[gravity]\nacceleration = [" << g * std::sin(c.theta) << ", " << -g * std::cos(c.theta) << "]\n"
     << "[[materials]]\nname = \"block\"\ndensity = " << rho << "\nyoung_modulus = " << E << "\npoisson_ratio = " << nu << '\n'
     << "[[materials]]\nname = \"base\"\ndensity = " << rho << "\nyoung_modulus = " << E << "\npoisson_ratio = " << nu << '\n'
-    << "[contact]\ndamping_ratio = " << c.zeta << "\n"
+    << "[contact]\ndamping_ratio = " << c.zeta << "\nmodel = \"" << c.model << "\"\n"
     << "[friction]\npairs = [{a = \"block\", b = \"base\", mu = " << mu << "}]\n"
     << "[[bodies]]\nname = \"block\"\nmaterial = \"block\"\nboundary_spacing = " << c.s_block << '\n'
     << "velocity = [" << c.v0 << ", 0.0]\n"
@@ -87,6 +93,12 @@ Run run(const Setup& c) {
   r.effects = sim.effect_names();
   r.seconds = sim.effect_seconds();
   return r;
+}
+
+std::string fmt(double v, const char* f) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
 }
 
 double at(const Run& r, double t) {  // linear interpolation of x at time t
@@ -122,7 +134,7 @@ int main(int argc, char** argv) {
   gsl_set_error_handler_off();
   bool full = false;
   for (int i = 1; i < argc; ++i) full = full || std::string(argv[i]) == "--full";
-  const std::string src = "VV-CASES.md V3 (Newton's law with Coulomb friction, derived)";
+  const std::string src = "Newton's law with Coulomb friction (derived, README)";
   // The base spacing 0.005/1.618: incommensurate with the block's, so the bottom particles meet
   // the base bumps in every phase (see README: the commensurate choice interlocks).
   const double s_b = 0.005, s_main = s_b / 1.618;
@@ -130,45 +142,69 @@ int main(int argc, char** argv) {
 
   std::vector<double> thetas = {20, 25, 28, 30, 32, 35, 38, 40, 45};
   if (full) thetas = {20, 22, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 38, 40, 42, 45};
-  std::ofstream tab(res.file("theta_sweep.csv"));
-  tab << "theta_deg,tan_theta,distance_model,distance_analytic,distance_rk8pd,rel_error,creep\n";
+  // Both contact models through the same sweep: the paper's particle rows and the surface model
+  // (particles against the base's outline). Metric names without a suffix are the particle
+  // model's (kept from before the surface model existed, so the audit follows them).
+  struct Sweep {
+    std::vector<double> x;
+    double worst_slide = 0, worst_creep = 0, worst_rk = 0, mu_45 = NAN;
+    Run last;
+  };
   nlohmann::json table = nlohmann::json::array();
-  double worst_slide = 0, worst_creep = 0, worst_rk = 0;
-  Run last;
-  for (double th_deg : thetas) {
-    const double th = th_deg * deg, tn = std::tan(th);
-    const bool slides = tn - mu >= 0.1, sticks = tn < mu - 0.05;
-    Setup c{th, s_b, s_main, 0, sticks ? 1.1 : T};
-    const Run r = run(c);
-    const double a = g * (std::sin(th) - mu * std::cos(th));
-    const double x_an = tn > mu ? 0.5 * a * T * T : 0.0;
-    const double x_rk = tn > mu ? rk8pd_distance(th, T) : 0.0;
-    const double x_m = at(r, T);
-    const double creep = sticks ? std::abs(at(r, 1.1) - at(r, 0.1)) : NAN;
-    const double err = x_an > 0 ? std::abs(x_m - x_an) / x_an : NAN;
-    if (slides) worst_slide = std::max(worst_slide, err);
-    if (sticks) worst_creep = std::max(worst_creep, creep);
-    if (x_an > 0) worst_rk = std::max(worst_rk, std::abs(x_rk - x_an) / x_an);
-    tab << th_deg << ',' << tn << ',' << x_m << ',' << x_an << ',' << x_rk << ',' << err << ',' << creep << '\n';
-    table.push_back({{"theta_deg", th_deg}, {"tan_theta", tn}, {"distance_model_m", x_m}, {"distance_analytic_m", x_an},
-                     {"distance_rk8pd_m", x_rk}, {"rel_error", err}, {"creep_m", creep}});
-    std::printf("  theta %4.1f (tan %.3f): x(%.1f s) model %.6e, analytic %.6e, err %.3e, creep %.3e (%.1f s)\n", th_deg, tn, T,
-                x_m, x_an, err, creep, r.wall_s);
-    if (th_deg == 45) {
-      std::ofstream tr(res.file("trajectory_45.csv"));
-      tr << "t,x_model,x_analytic\n";
-      for (std::size_t k = 0; k < r.t.size(); k += 20) tr << r.t[k] << ',' << r.x[k] << ',' << 0.5 * a * r.t[k] * r.t[k] << '\n';
-      res.series("trajectory_45", res.file("trajectory_45.csv"));
+  auto sweep = [&](const std::string& model) {
+    Sweep w;
+    for (double th_deg : thetas) {
+      const double th = th_deg * deg, tn = std::tan(th);
+      const bool slides = tn - mu >= 0.1, sticks = tn < mu - 0.05;
+      Setup c{th, s_b, s_main, 0, sticks ? 1.1 : T};
+      c.model = model;
+      const Run r = run(c);
+      const double a = g * (std::sin(th) - mu * std::cos(th));
+      const double x_an = tn > mu ? 0.5 * a * T * T : 0.0;
+      const double x_rk = tn > mu ? rk8pd_distance(th, T) : 0.0;
+      const double x_m = at(r, T);
+      const double creep = sticks ? std::abs(at(r, 1.1) - at(r, 0.1)) : NAN;
+      const double err = x_an > 0 ? std::abs(x_m - x_an) / x_an : NAN;
+      if (slides) w.worst_slide = std::max(w.worst_slide, err);
+      if (sticks) w.worst_creep = std::max(w.worst_creep, creep);
+      if (x_an > 0) w.worst_rk = std::max(w.worst_rk, std::abs(x_rk - x_an) / x_an);
+      if (th_deg == 45) w.mu_45 = tn - 2 * x_m / (T * T) / (g * std::cos(th));
+      w.x.push_back(x_m);
+      table.push_back({{"model", model}, {"theta_deg", th_deg}, {"tan_theta", tn}, {"distance_model_m", x_m},
+                       {"distance_analytic_m", x_an}, {"distance_rk8pd_m", x_rk}, {"rel_error", err}, {"creep_m", creep}});
+      std::printf("  %s: theta %4.1f (tan %.3f): x(%.1f s) model %.6e, analytic %.6e, err %.3e, creep %.3e (%.1f s)\n",
+                  model.c_str(), th_deg, tn, T, x_m, x_an, err, creep, r.wall_s);
+      if (th_deg == 45 && model == "surface") {
+        std::ofstream tr(res.file("trajectory_45.csv"));
+        tr << "t,x_surface,x_analytic\n";
+        for (std::size_t k = 0; k < r.t.size(); k += 20) tr << r.t[k] << ',' << r.x[k] << ',' << 0.5 * a * r.t[k] * r.t[k] << '\n';
+        res.series("trajectory_45", res.file("trajectory_45.csv"));
+      }
+      w.last = r;
     }
-    last = r;
+    return w;
+  };
+  const Sweep P = sweep("particles"), S = sweep("surface");
+  {
+    std::ofstream tab(res.file("theta_sweep.csv"));
+    tab << "theta_deg,tan_theta,distance_particles,distance_surface,distance_analytic\n";
+    for (std::size_t k = 0; k < thetas.size(); ++k) {
+      const double th = thetas[k] * deg, tn = std::tan(th);
+      tab << thetas[k] << ',' << tn << ',' << P.x[k] << ',' << S.x[k] << ','
+          << (tn > mu ? 0.5 * g * (std::sin(th) - mu * std::cos(th)) * T * T : 0.0) << '\n';
+    }
   }
-  tab.close();
   res.series("theta_sweep", res.file("theta_sweep.csv"));
-  res.effects(last.effects, last.seconds);
+  res.effects(S.last.effects, S.last.seconds);
   res.extra()["theta_sweep"] = table;
-  // 2 % and 1e-6 m: the requirements.
-  res.add({"max distance rel. error, tan(theta) - mu >= 0.1", worst_slide, 0.0, 0.02, "-", src, Check::at_most});
-  res.add({"max creep over 1 s, tan(theta) < mu - 0.05", worst_creep, 0.0, 1e-6, "m", src, Check::at_most});
+  // 2 % and 1e-6 m: the requirements of the case.
+  res.add({"max distance rel. error, tan(theta) - mu >= 0.1", P.worst_slide, 0.0, 0.02, "-", src, Check::at_most});
+  res.add({"max creep over 1 s, tan(theta) < mu - 0.05", P.worst_creep, 0.0, 1e-6, "m", src, Check::at_most});
+  res.add({"max distance rel. error, tan(theta) - mu >= 0.1 [surface]", S.worst_slide, 0.0, 0.02, "-", src, Check::at_most});
+  res.add({"max creep over 1 s, tan(theta) < mu - 0.05 [surface]", S.worst_creep, 0.0, 1e-6, "m", src, Check::at_most});
+  // The surface model's friction from the 45 deg run: info beside the judged distance error.
+  res.add({"apparent friction at 45 deg [surface]", S.mu_45, mu, 0, "-", "45 deg slope, a from x(0.5 s)", Check::info});
+  const double worst_rk = std::max(P.worst_rk, S.worst_rk);
   // rk8pd against the closed form: ODE tolerance 1e-13.
   res.add({"rk8pd vs analytic distance", worst_rk, 0.0, 1e-9, "-", "gsl_odeiv2 rk8pd", Check::at_most});
 
@@ -217,21 +253,40 @@ int main(int argc, char** argv) {
     res.extra()["studies"] = nlohmann::json::array({study});
   }
 
-  // Stopping distance on a flat plane from v0 = 0.5 m/s: v0^2 / (2 mu g).
-  {
+  // Stopping distance on a flat plane from v0 = 0.5 m/s: v0^2 / (2 mu g), both models.
+  std::map<std::string, double> stop_error;
+  for (const std::string model : {"particles", "surface"}) {
     const double v0 = 0.5, d_ref = v0 * v0 / (2 * mu * g);
-    const Run r = run({0.0, s_b, s_main, v0, 0.3});
+    Setup c{0.0, s_b, s_main, v0, 0.3};
+    c.model = model;
+    const Run r = run(c);
     const double d = r.x.back();
-    res.add({"stopping distance rel. error", std::abs(d - d_ref) / d_ref, 0.0, 0.02, "-",
+    const std::string tag = model == "surface" ? " [surface]" : "";
+    res.add({"stopping distance rel. error" + tag, std::abs(d - d_ref) / d_ref, 0.0, 0.02, "-",
              "v0^2/(2 mu g) (derived); 2 % as for the slide", Check::at_most});
-    res.add({"stopping distance", d, d_ref, 0, "m", src, Check::info});
-    res.add({"speed at the end (stopped)", std::abs(r.v.back()), 0.0, 0, "m/s", "", Check::info});
-    std::printf("  stop: distance %.6e m (v0^2/2mu g = %.6e), final speed %.2e\n", d, d_ref, r.v.back());
+    res.add({"stopping distance" + tag, d, d_ref, 0, "m", src, Check::info});
+    res.add({"speed at the end (stopped)" + tag, std::abs(r.v.back()), 0.0, 0, "m/s", "", Check::info});
+    stop_error[model] = (d - d_ref) / d_ref;
+    std::printf("  %s stop: distance %.6e m (v0^2/2mu g = %.6e), final speed %.2e\n", model.c_str(), d, d_ref, r.v.back());
+  }
+  // The contact model review: a row per model (the report's "Contact model review" section).
+  {
+    auto row = [&](const std::string& model, const Sweep& w) {
+      const bool ok = w.worst_slide <= 0.02 && w.worst_creep <= 1e-6 && std::abs(stop_error[model]) <= 0.02;
+      return nlohmann::json{{"cells", {model, fmt(100 * w.worst_slide, "%.2f %%"), fmt(w.worst_creep, "%.1e m"),
+                                       fmt(w.mu_45, "%.4f"), fmt(100 * stop_error[model], "%+.2f %%")}},
+                            {"passed", ok}};
+    };
+    res.extra()["review"] = nlohmann::json::array(
+        {{{"title", "Sliding block (10 x 5 cm, 100 MPa, mu 0.60, base spacing s/1.618)"},
+          {"columns", {"model", "max distance error, tan - mu >= 0.1 (< 2 %)", "max creep below threshold (< 1e-6 m)",
+                       "apparent friction, 45 deg (0.60)", "stopping distance error, 0.5 m/s (< 2 %)"}},
+          {"rows", {row("particles", P), row("surface", S)}}}});
   }
   res.extra()["plots"] = nlohmann::json::array(
       {{{"title", "travelled distance at 0.5 s vs slope"}, {"series", "theta_sweep"}, {"x", "tan_theta"},
-        {"y", {"distance_model", "distance_analytic"}}, {"xlabel", "tan(theta)"}, {"ylabel", "x [m]"}, {"logx", false}, {"logy", false}},
-       {{"title", "trajectory on a 45 deg slope"}, {"series", "trajectory_45"}, {"x", "t"}, {"y", {"x_model", "x_analytic"}},
+        {"y", {"distance_particles", "distance_surface", "distance_analytic"}}, {"xlabel", "tan(theta)"}, {"ylabel", "x [m]"}, {"logx", false}, {"logy", false}},
+       {{"title", "trajectory on a 45 deg slope (surface model)"}, {"series", "trajectory_45"}, {"x", "t"}, {"y", {"x_surface", "x_analytic"}},
         {"xlabel", "t [s]"}, {"ylabel", "x [m]"}, {"logx", false}, {"logy", false}}});
   res.extra()["parameters"] = {{"mu", mu}, {"block_m", {W, H}}, {"density", rho}, {"E_Pa", E}, {"nu", nu},
                                {"s_block_m", s_b}, {"s_base_m", s_main}, {"contact_damping_ratio", 0.5}};
