@@ -1,0 +1,5 @@
+add_executable(case_block_stack block_stack.cpp)
+target_link_libraries(case_block_stack PRIVATE sphcore vv_warnings)
+target_include_directories(case_block_stack PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common)
+vv_add_case(block_stack COMMAND case_block_stack KIND verification TIER quick TIMEOUT 900)
+vv_add_case(block_stack_full COMMAND case_block_stack --full KIND verification TIER full TIMEOUT 7200)
