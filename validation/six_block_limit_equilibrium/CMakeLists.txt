@@ -1,0 +1,6 @@
+# Case W1-LE: the limit-equilibrium reference of the six-block wall (README.md here). Analytic, a
+# fraction of a second: quick tier. The input ranges come from the uncertainty study's design.
+add_executable(case_six_block_limit_equilibrium six_block_limit_equilibrium.cpp)
+target_link_libraries(case_six_block_limit_equilibrium PRIVATE sphcore six_block_design vv_warnings)
+target_compile_definitions(case_six_block_limit_equilibrium PRIVATE SPH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+vv_add_case(six_block_limit_equilibrium COMMAND case_six_block_limit_equilibrium KIND validation TIER quick TIMEOUT 120)

@@ -1,0 +1,220 @@
+// Case W1-LE (README.md here): the limit-equilibrium reference of the six-block wall. Coulomb's
+// trial wedge (analysis/limit_equilibrium.hpp) for walls of n = 3..9 courses of the benchmark's
+// geometry, read from the benchmark scene, under every idealisation of the stepped back, with the
+// paper's inputs and with the weakest and strongest corners of the uncertainty study's ranges.
+// The critical number of courses (smallest n with FS_sliding < 1) is judged against the
+// experiment (5 courses stood, 6 collapsed).
+#include "analysis/limit_equilibrium.hpp"
+#include "core/error.hpp"
+#include "design.hpp"
+#include "io/results.hpp"
+
+#include <toml++/toml.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <vector>
+
+using namespace sph;
+using namespace sph::analysis;
+
+namespace {
+
+constexpr double deg = std::numbers::pi / 180;
+constexpr int kNMin = 3, kNMax = 9;  // the table's range of courses
+constexpr int kSearchMax = 60;       // the critical n is searched up to here (NaN beyond)
+constexpr int kExperimentCritical = 6;  // the experiment: 5 courses stood, 6 collapsed
+
+// Geometry and materials of the benchmark scene; every value checked for the regular stepped wall
+// analyse_wall assumes, so a change of the scene cannot silently leave the reference behind.
+SegmentalWall wall_from_scene(const std::string& path) {
+  const toml::table t = toml::parse_file(path);
+  const auto fail = [&](const std::string& what) { throw InputError(path + ": " + what); };
+  const double g = -*t["gravity"]["acceleration"][1].value<double>();
+  SegmentalWall w;
+  std::vector<std::array<double, 4>> blocks;  // min x, min y, max x, max y
+  for (const auto& b : *t["bodies"].as_array()) {
+    const auto& bt = *b.as_table();
+    if (bt["name"].value<std::string>()->rfind("block", 0) != 0) continue;
+    const auto& r = *bt["rectangle"].as_table();
+    blocks.push_back({*r["min"][0].value<double>(), *r["min"][1].value<double>(), *r["max"][0].value<double>(),
+                      *r["max"][1].value<double>()});
+  }
+  if (blocks.empty()) fail("no block bodies");
+  w.courses = static_cast<int>(blocks.size());
+  w.heel_x = blocks[0][0];
+  w.block_width = blocks[0][2] - blocks[0][0];
+  w.block_height = blocks[0][3] - blocks[0][1];
+  w.setback = blocks.size() > 1 ? blocks[0][0] - blocks[1][0] : 0.0;
+  // Scene coordinates are written to 1e-6 m; 1e-9 m is far below that and far above rounding.
+  constexpr double tol = 1e-9;
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    const double xk = w.heel_x - k * w.setback, yk = k * w.block_height;
+    if (std::abs(blocks[k][0] - xk) > tol || std::abs(blocks[k][1] - yk) > tol ||
+        std::abs(blocks[k][2] - blocks[k][0] - w.block_width) > tol ||
+        std::abs(blocks[k][3] - blocks[k][1] - w.block_height) > tol)
+      fail("block " + std::to_string(k + 1) + " is not on the regular stepped wall the reference assumes");
+  }
+  const auto& mats = *t["materials"].as_array();
+  for (const auto& m : mats) {
+    const auto& mt = *m.as_table();
+    const std::string name = *mt["name"].value<std::string>();
+    if (name == "block") w.block_unit_weight = *mt["density"].value<double>() * g;
+  }
+  const auto& soil = *mats.get(0)->as_table();
+  w.phi = *soil["friction_angle"].value<double>() * deg;
+  w.soil_unit_weight = *soil["density"].value<double>() * g;
+  if (*soil["cohesion"].value<double>() != 0) fail("the reference is for a cohesionless soil (c = 0)");
+  const std::string soil_name = *soil["name"].value<std::string>();
+  for (const auto& p : *t["friction"]["pairs"].as_array()) {
+    const auto& q = *p.as_table();
+    const std::string a = *q["a"].value<std::string>(), b = *q["b"].value<std::string>();
+    const double mu = *q["mu"].value<double>();
+    const auto is = [&](const std::string& x, const std::string& y) { return (a == x && b == y) || (a == y && b == x); };
+    if (is("block", "block")) w.mu_block_block = mu;
+    else if (is("block", "base")) w.mu_block_base = mu;
+    else if (is("block", soil_name)) w.mu_block_soil = mu;
+  }
+  const double surface = *t["soil"][0]["surface_y"].value<double>();
+  if (std::abs(surface - w.courses * w.block_height) > tol) fail("the soil surface is not at the top of the top course");
+  return w;
+}
+
+struct InputSet {
+  std::string name, label;
+  SegmentalWall wall;
+};
+
+// First course with FS_sliding < 1 (NaN if none up to kSearchMax).
+double critical_courses(SegmentalWall w, Idealisation i) {
+  for (int n = 1; n <= kSearchMax; ++n) {
+    w.courses = n;
+    if (analyse_wall(w, i).fs_sliding < 1) return n;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+// Minimum of the sliding FS over the course interfaces j >= 1 (infinity for one course).
+std::pair<double, int> course_sliding(const WallResult& r) {
+  double fs = std::numeric_limits<double>::infinity();
+  int at = -1;
+  for (const InterfaceCheck& c : r.interfaces)
+    if (c.interface >= 1 && c.fs_sliding < fs) fs = c.fs_sliding, at = c.interface;
+  return {fs, at};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CaseResults res(argc, argv, "validation",
+                  "The limit-equilibrium reference of the six-block wall (Coulomb's trial wedge behind the stepped "
+                  "wall, analysis/limit_equilibrium.hpp) shall give, with the paper's inputs, a critical number of "
+                  "courses (the smallest n with FS_sliding < 1) equal to the experiment's: 5 courses stood, 6 "
+                  "collapsed; for every idealisation of the stepped back.");
+  const std::string scene = std::string(SPH_DATA_DIR) + "/scenes/six_block_collapse.toml";
+  const SegmentalWall paper = wall_from_scene(scene);
+
+  // The corners of the uncertainty study's ranges (validation/six_block_uncertainty/design.cpp).
+  // Every FS here decreases with the soil's unit weight (the blocks' weight is fixed) and increases
+  // with each friction and with phi, so the weakest corner is low friction, low phi, high gamma.
+  const auto& rg = wall::ranges();
+  const auto corner = [&](bool weak) {
+    SegmentalWall w = paper;
+    w.mu_block_block = weak ? rg[0].low : rg[0].high;
+    w.mu_block_base = weak ? rg[1].low : rg[1].high;
+    w.mu_block_soil = weak ? rg[2].low : rg[2].high;
+    w.phi = (weak ? rg[3].low : rg[3].high) * deg;
+    w.soil_unit_weight = weak ? rg[4].high : rg[4].low;
+    return w;
+  };
+  const std::vector<InputSet> sets = {{"paper", "paper's inputs", paper},
+                                      {"weakest", "weakest corner", corner(true)},
+                                      {"strongest", "strongest corner", corner(false)}};
+
+  res.extra()["parameters"] = {{"scene", "data/scenes/six_block_collapse.toml"},
+                               {"block_width_m", paper.block_width},
+                               {"block_height_m", paper.block_height},
+                               {"setback_m", paper.setback},
+                               {"heel_x_m", paper.heel_x},
+                               {"block_unit_weight_N_per_m3", paper.block_unit_weight},
+                               {"retained_height", "H = block_height n (the soil surface at the top course)"}};
+
+  std::ofstream lng(res.file("fs_table.csv"));
+  lng << "inputs,idealisation,n,fs_sliding_base,fs_sliding_course,course_interface,fs_sliding,fs_overturning,"
+         "overturning_interface\n";
+  nlohmann::json details = nlohmann::json::array();
+  for (const InputSet& s : sets) {
+    std::ofstream wide(res.file("fs_" + s.name + ".csv"));
+    wide << "n";
+    for (Idealisation i : kIdealisations) {
+      const std::string id = to_string(i);
+      wide << ',' << id << "_sliding_base," << id << "_sliding_course," << id << "_overturning";
+    }
+    wide << '\n';
+    std::printf("%s: phi %.1f deg, gamma %.0f N/m^3, mu bb %.2f, base %.2f, bs %.2f (delta %.2f deg)\n", s.label.c_str(),
+                s.wall.phi / deg, s.wall.soil_unit_weight, s.wall.mu_block_block, s.wall.mu_block_base,
+                s.wall.mu_block_soil, wall_friction_angle(s.wall) / deg);
+    for (int n = kNMin; n <= kNMax; ++n) {
+      SegmentalWall w = s.wall;
+      w.courses = n;
+      wide << n;
+      std::printf("  n = %d:", n);
+      for (Idealisation i : kIdealisations) {
+        const WallResult r = analyse_wall(w, i);
+        const auto [fs_course, at] = course_sliding(r);
+        const double fs_base = r.interfaces[0].fs_sliding;
+        wide << ',' << fs_base << ',' << fs_course << ',' << r.fs_overturning;
+        lng << s.name << ',' << to_string(i) << ',' << n << ',' << fs_base << ',' << fs_course << ',' << at << ','
+            << r.fs_sliding << ',' << r.fs_overturning << ',' << r.overturning_interface << '\n';
+        std::printf("  %s slide %.3f (j=%d) ot %.3f (j=%d)", to_string(i), r.fs_sliding, r.sliding_interface,
+                    r.fs_overturning, r.overturning_interface);
+        if (s.name == "paper") details.push_back(wall_result_json(r));
+      }
+      wide << '\n';
+      std::printf("\n");
+    }
+    wide.close();
+    res.series("fs_" + s.name, res.file("fs_" + s.name + ".csv"));
+  }
+  lng.close();
+  res.series("fs_table", res.file("fs_table.csv"));
+  res.extra()["paper_inputs_by_interface"] = details;
+
+  // The experiment's bracket: FS_sliding >= 1 at 5 courses and < 1 at 6, i.e. critical n = 6.
+  const std::string exp_src = "experiment (paper sect. 4): 5 courses stood, 6 collapsed";
+  for (Idealisation i : kIdealisations) {
+    const std::string id = to_string(i);
+    const double crit = critical_courses(paper, i);
+    const double weak = critical_courses(sets[1].wall, i), strong = critical_courses(sets[2].wall, i);
+    std::printf("critical n (%s): paper %g, weakest %g, strongest %g\n", id.c_str(), crit, weak, strong);
+    // Integer-valued: tolerance 0 (the same n, not a near miss).
+    res.add({"critical courses, " + id + ", paper inputs", crit, double(kExperimentCritical), 0, "courses", exp_src,
+             Check::absolute});
+    res.add({"critical courses, " + id + ", weakest corner", weak, double(kExperimentCritical), 0, "courses", exp_src,
+             Check::info});
+    res.add({"critical courses, " + id + ", strongest corner", strong, double(kExperimentCritical), 0, "courses", exp_src,
+             Check::info});
+  }
+
+  // Self-check of the reference: the trial wedge on the battered back (a) of the six-course wall
+  // equals Coulomb's closed form with alpha = 90 deg - atan(setback/height) (README eq. LE-3).
+  {
+    SegmentalWall w = paper;
+    w.courses = 6;
+    const double H = 6 * w.block_height;
+    const double ka = coulomb_ka(w.phi, wall_friction_angle(w), 90 * deg - std::atan(w.setback / w.block_height));
+    const double closed = 0.5 * ka * w.soil_unit_weight * H * H;
+    const double p = analyse_wall(w, Idealisation::battered_back).interfaces[0].thrust;
+    // Brent's maximum is exact to ~1e-14 (limit_equilibrium.cpp); 1e-6 is the reference's accuracy.
+    res.add({"trial wedge vs Coulomb closed form, battered back, n = 6", std::abs(p - closed) / closed, 0, 1e-6, "-",
+             "Coulomb (1776), Craig's closed form", Check::at_most});
+  }
+  res.note("Critical n: the smallest number of courses whose minimum sliding FS over the base and the course "
+           "interfaces is below 1 (searched up to 60); the table gives n = 3..9.");
+  return res.write();
+}
