@@ -206,7 +206,8 @@ WedgeProblem wall_wedge(const SegmentalWall& w, Idealisation idl, int j) {
       break;
     }
     case Idealisation::stepped_face:
-      // Up the face of course j, along the underside of each set-back, up the face of the next.
+      // Up the face of course j, along the underside of each set-back, up the face of the next
+      // (README eq. LE-7 is this polygon's area while the plane passes under every heel).
       p.back = {{course_face_x(w, j), j * h}};
       for (int k = j + 1; k < n; ++k) {
         p.back.push_back({course_face_x(w, k - 1), k * h});
@@ -221,7 +222,8 @@ WedgeProblem wall_wedge(const SegmentalWall& w, Idealisation idl, int j) {
 }
 
 double caught_soil_weight(const SegmentalWall& w, int j) {
-  // Course k's strip between x_v = face(n-1) and face(k): width setback (n - 1 - k), height h.
+  // Course k's strip between x_v = face(n-1) and face(k): width setback (n - 1 - k), height h
+  // (README eq. LE-8).
   double area = 0;
   for (int k = j; k < w.courses; ++k) area += w.setback * (w.courses - 1 - k) * w.block_height;
   return w.soil_unit_weight * area;
@@ -261,7 +263,7 @@ WallResult analyse_wall(const SegmentalWall& w, Idealisation idl) {
     c.slip_angle = wedges[j].rho;
     c.wedge_interior = wedges[j].interior;
     c.force_out = P[j] * ex;
-    c.force_down = -P[j] * ey;
+    c.force_down = 0.0 - P[j] * ey;  // 0 - x: no -0 in the table when ey = 0
     c.block_weight = block_w * (n - j);
     c.soil_weight = soil_with_wall ? caught_soil_weight(w, j) : 0.0;
     c.mu = j == 0 ? w.mu_block_base : w.mu_block_block;

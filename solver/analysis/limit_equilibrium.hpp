@@ -19,7 +19,7 @@ namespace sph::analysis {
 // surface: Ka = tan^2(45 deg - phi/2). Radians.
 double rankine_ka(double phi);
 
-// Coulomb's closed form (Craig's Soil Mechanics, eq. for the active thrust P = Ka gamma H^2 / 2 on a
+// Coulomb's closed form (README eq. LE-3, Craig's form) of the active thrust P = Ka gamma H^2 / 2 on a
 // back at alpha to the horizontal, measured through the soil side, so alpha = 90 deg is vertical and
 // alpha < 90 deg is a back leaning over the soil; surface at beta; wall friction delta):
 //   Ka = [ sin(alpha - phi) / sin(alpha) / ( sqrt(sin(alpha + delta))
@@ -136,7 +136,7 @@ WallResult analyse_wall(const SegmentalWall& wall, Idealisation idealisation);
 WedgeProblem wall_wedge(const SegmentalWall& wall, Idealisation idealisation, int interface);
 
 // Weight of the soil between the vertical virtual back through the heel of the top course and the
-// stepped face, above interface j (idealisations b, d), N/m.
+// stepped face, above interface j (idealisations b, d), N/m (README eq. LE-8).
 double caught_soil_weight(const SegmentalWall& wall, int interface);
 
 nlohmann::json wall_result_json(const WallResult& r);
