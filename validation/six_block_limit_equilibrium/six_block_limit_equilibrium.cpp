@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -155,7 +156,8 @@ int main(int argc, char** argv) {
       const std::string id = to_string(i);
       wide << ',' << id << "_sliding_base," << id << "_sliding_course," << id << "_overturning";
     }
-    wide << '\n';
+    wide << ",fs_limit\n";  // FS = 1, the line the plots compare with
+    std::map<Idealisation, std::array<std::string, 3>> rows;  // the table in words, for the report's notes
     std::printf("%s: phi %.1f deg, gamma %.0f N/m^3, mu bb %.2f, base %.2f, bs %.2f (delta %.2f deg)\n", s.label.c_str(),
                 s.wall.phi / deg, s.wall.soil_unit_weight, s.wall.mu_block_block, s.wall.mu_block_base,
                 s.wall.mu_block_soil, wall_friction_angle(s.wall) / deg);
@@ -169,17 +171,32 @@ int main(int argc, char** argv) {
         const auto [fs_course, at] = course_sliding(r);
         const double fs_base = r.interfaces[0].fs_sliding;
         wide << ',' << fs_base << ',' << fs_course << ',' << r.fs_overturning;
+        for (auto [k, v] : {std::pair{0, fs_base}, std::pair{1, fs_course}, std::pair{2, r.fs_overturning}}) {
+          char buf[32];
+          std::snprintf(buf, sizeof buf, "%s%.3f", n == kNMin ? "" : ", ", v);
+          rows[i][static_cast<std::size_t>(k)] += buf;
+        }
         lng << s.name << ',' << to_string(i) << ',' << n << ',' << fs_base << ',' << fs_course << ',' << at << ','
             << r.fs_sliding << ',' << r.fs_overturning << ',' << r.overturning_interface << '\n';
         std::printf("  %s slide %.3f (j=%d) ot %.3f (j=%d)", to_string(i), r.fs_sliding, r.sliding_interface,
                     r.fs_overturning, r.overturning_interface);
         if (s.name == "paper") details.push_back(wall_result_json(r));
       }
-      wide << '\n';
+      wide << ",1\n";
       std::printf("\n");
     }
     wide.close();
     res.series("fs_" + s.name, res.file("fs_" + s.name + ".csv"));
+    for (Idealisation i : kIdealisations)
+      res.note("FS(n = " + std::to_string(kNMin) + ".." + std::to_string(kNMax) + "), " + s.label + ", " + to_string(i) +
+               ": sliding at the base " + rows[i][0] + "; sliding at a course joint " + rows[i][1] + "; overturning " +
+               rows[i][2] + ".");
+    nlohmann::json y = nlohmann::json::array();
+    for (Idealisation i : kIdealisations) y.push_back(std::string(to_string(i)) + "_sliding_base");
+    y.push_back("fs_limit");
+    res.extra()["plots"].push_back({{"title", "FS against sliding at the base, " + s.label}, {"series", "fs_" + s.name},
+                                    {"x", "n"}, {"y", y}, {"xlabel", "courses n"}, {"ylabel", "FS sliding"},
+                                    {"logx", false}, {"logy", false}});
   }
   lng.close();
   res.series("fs_table", res.file("fs_table.csv"));
