@@ -120,7 +120,9 @@ WedgeResult trial_wedge(const WedgeProblem& pr) {
           "the force triangle does not close below rho_max (omega too large for phi + delta)");
   require(r.rho_max > r.rho_min, "no admissible slip plane: the back leans over the soil at or beyond phi");
 
-  // Coarse scan for a bracket (GSL's minimisers need f(guess) below both ends).
+  // Coarse scan for a bracket (GSL's minimisers need f(guess) below both ends). Not
+  // gsl_min_find_bracket: it is undocumented and expands its interval by golden steps past
+  // (phi, rho_max), where the wedge does not exist (negative thrust, a plane through the wall).
   double best = -1, best_rho = r.rho_max;
   int best_i = kScan;
   for (int i = 1; i <= kScan; ++i) {
