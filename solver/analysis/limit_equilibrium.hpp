@@ -24,7 +24,7 @@ double rankine_ka(double phi);
 // alpha < 90 deg is a back leaning over the soil; surface at beta; wall friction delta):
 //   Ka = [ sin(alpha - phi) / sin(alpha) / ( sqrt(sin(alpha + delta))
 //          + sqrt( sin(phi + delta) sin(phi - beta) / sin(alpha - beta) ) ) ]^2.
-// Radians. Throws InputError outside 0 < phi < pi/2, 0 <= delta, beta <= phi, 0 < alpha < pi.
+// Radians. Throws InputError outside 0 < phi < pi/2, delta >= 0, 0 <= beta <= phi, phi < alpha < pi.
 double coulomb_ka(double phi, double delta, double alpha, double beta = 0);
 
 struct Point2 {

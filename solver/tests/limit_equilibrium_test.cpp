@@ -157,7 +157,7 @@ TEST(LimitEquilibrium, OneCourseWallByHand) {
     EXPECT_NEAR(r.interfaces[0].thrust, P, kClosedFormTol * P) << to_string(c.i);
     EXPECT_NEAR(r.fs_sliding, fs, kClosedFormTol * fs) << to_string(c.i);
     EXPECT_NEAR(r.fs_overturning, fs_ot, kClosedFormTol * fs_ot) << to_string(c.i);
-    EXPECT_DOUBLE_EQ(r.interfaces[0].soil_weight, 0.0);
+    EXPECT_EQ(r.interfaces[0].soil_weight, 0.0);  // exactly: one course has no set-back to catch soil
   }
   // (a) one course: the back through the heel and the heel of the next course up, batter omega;
   // the thrust at (omega - delta) from the horizontal, lifting when omega > delta.

@@ -31,22 +31,35 @@ constexpr int kNMin = 3, kNMax = 9;  // the table's range of courses
 constexpr int kSearchMax = 60;       // the critical n is searched up to here (NaN beyond)
 constexpr int kExperimentCritical = 6;  // the experiment: 5 courses stood, 6 collapsed
 
+[[noreturn]] void fail(const std::string& path, const std::string& what) { throw InputError(path + ": " + what); }
+
+// A value the scene must hold (the benchmark scene's layout); a missing one stops the case.
+template <class T>
+T need(const std::string& path, toml::node_view<const toml::node> v, const std::string& key) {
+  if (const auto x = v.value<T>()) return *x;
+  fail(path, key + " is missing or has the wrong type");
+}
+
+const toml::array& need_array(const std::string& path, toml::node_view<const toml::node> v, const std::string& key) {
+  if (const toml::array* a = v.as_array()) return *a;
+  fail(path, key + " is missing or not an array");
+}
+
 // Geometry and materials of the benchmark scene; every value checked for the regular stepped wall
 // analyse_wall assumes, so a change of the scene cannot silently leave the reference behind.
 SegmentalWall wall_from_scene(const std::string& path) {
   const toml::table t = toml::parse_file(path);
-  const auto fail = [&](const std::string& what) { throw InputError(path + ": " + what); };
-  const double g = -*t["gravity"]["acceleration"][1].value<double>();
+  const double g = -need<double>(path, t["gravity"]["acceleration"][1], "gravity.acceleration[1]");
   SegmentalWall w;
   std::vector<std::array<double, 4>> blocks;  // min x, min y, max x, max y
-  for (const auto& b : *t["bodies"].as_array()) {
-    const auto& bt = *b.as_table();
-    if (bt["name"].value<std::string>()->rfind("block", 0) != 0) continue;
-    const auto& r = *bt["rectangle"].as_table();
-    blocks.push_back({*r["min"][0].value<double>(), *r["min"][1].value<double>(), *r["max"][0].value<double>(),
-                      *r["max"][1].value<double>()});
+  for (const auto& b : need_array(path, t["bodies"], "bodies")) {
+    const toml::node_view<const toml::node> bt(b);
+    if (need<std::string>(path, bt["name"], "bodies.name").rfind("block", 0) != 0) continue;
+    const auto r = bt["rectangle"];
+    blocks.push_back({need<double>(path, r["min"][0], "rectangle.min"), need<double>(path, r["min"][1], "rectangle.min"),
+                      need<double>(path, r["max"][0], "rectangle.max"), need<double>(path, r["max"][1], "rectangle.max")});
   }
-  if (blocks.empty()) fail("no block bodies");
+  if (blocks.empty()) fail(path, "no block bodies");
   w.courses = static_cast<int>(blocks.size());
   w.heel_x = blocks[0][0];
   w.block_width = blocks[0][2] - blocks[0][0];
@@ -59,30 +72,36 @@ SegmentalWall wall_from_scene(const std::string& path) {
     if (std::abs(blocks[k][0] - xk) > tol || std::abs(blocks[k][1] - yk) > tol ||
         std::abs(blocks[k][2] - blocks[k][0] - w.block_width) > tol ||
         std::abs(blocks[k][3] - blocks[k][1] - w.block_height) > tol)
-      fail("block " + std::to_string(k + 1) + " is not on the regular stepped wall the reference assumes");
+      fail(path, "block " + std::to_string(k + 1) + " is not on the regular stepped wall the reference assumes");
   }
-  const auto& mats = *t["materials"].as_array();
+  const toml::array& mats = need_array(path, t["materials"], "materials");
+  bool block_found = false;
   for (const auto& m : mats) {
-    const auto& mt = *m.as_table();
-    const std::string name = *mt["name"].value<std::string>();
-    if (name == "block") w.block_unit_weight = *mt["density"].value<double>() * g;
+    const toml::node_view<const toml::node> mt(m);
+    if (need<std::string>(path, mt["name"], "materials.name") != "block") continue;
+    w.block_unit_weight = need<double>(path, mt["density"], "materials.density") * g;
+    block_found = true;
   }
-  const auto& soil = *mats.get(0)->as_table();
-  w.phi = *soil["friction_angle"].value<double>() * deg;
-  w.soil_unit_weight = *soil["density"].value<double>() * g;
-  if (*soil["cohesion"].value<double>() != 0) fail("the reference is for a cohesionless soil (c = 0)");
-  const std::string soil_name = *soil["name"].value<std::string>();
-  for (const auto& p : *t["friction"]["pairs"].as_array()) {
-    const auto& q = *p.as_table();
-    const std::string a = *q["a"].value<std::string>(), b = *q["b"].value<std::string>();
-    const double mu = *q["mu"].value<double>();
+  if (!block_found) fail(path, "no material named block");
+  const toml::node_view<const toml::node> soil(mats[0]);  // the soil is the first material (scene layout)
+  w.phi = need<double>(path, soil["friction_angle"], "friction_angle") * deg;
+  w.soil_unit_weight = need<double>(path, soil["density"], "density") * g;
+  // Exactly 0: the reference has no cohesion term, so any c > 0 is outside it.
+  if (need<double>(path, soil["cohesion"], "cohesion") != 0) fail(path, "the reference is for a cohesionless soil (c = 0)");
+  const std::string soil_name = need<std::string>(path, soil["name"], "materials.name");
+  int set = 0;
+  for (const auto& p : need_array(path, t["friction"]["pairs"], "friction.pairs")) {
+    const toml::node_view<const toml::node> q(p);
+    const std::string a = need<std::string>(path, q["a"], "pairs.a"), b = need<std::string>(path, q["b"], "pairs.b");
+    const double mu = need<double>(path, q["mu"], "pairs.mu");
     const auto is = [&](const std::string& x, const std::string& y) { return (a == x && b == y) || (a == y && b == x); };
-    if (is("block", "block")) w.mu_block_block = mu;
-    else if (is("block", "base")) w.mu_block_base = mu;
-    else if (is("block", soil_name)) w.mu_block_soil = mu;
+    if (is("block", "block")) w.mu_block_block = mu, ++set;
+    else if (is("block", "base")) w.mu_block_base = mu, ++set;
+    else if (is("block", soil_name)) w.mu_block_soil = mu, ++set;
   }
-  const double surface = *t["soil"][0]["surface_y"].value<double>();
-  if (std::abs(surface - w.courses * w.block_height) > tol) fail("the soil surface is not at the top of the top course");
+  if (set != 3) fail(path, "[friction] pairs must hold block-block, block-base and block-" + soil_name);
+  const double surface = need<double>(path, t["soil"][0]["surface_y"], "soil.surface_y");
+  if (std::abs(surface - w.courses * w.block_height) > tol) fail(path, "the soil surface is not at the top of the top course");
   return w;
 }
 
