@@ -168,6 +168,7 @@ int main(int argc, char** argv) {
   lng << "inputs,idealisation,n,fs_sliding_base,fs_sliding_course,course_interface,fs_sliding,fs_overturning,"
          "overturning_interface\n";
   nlohmann::json details = nlohmann::json::array();
+  int boundary_maxima = 0;  // wedges whose thrust still grows where the plane touches the wall
   for (const InputSet& s : sets) {
     std::ofstream wide(res.file("fs_" + s.name + ".csv"));
     wide << "n";
@@ -187,6 +188,7 @@ int main(int argc, char** argv) {
       std::printf("  n = %d:", n);
       for (Idealisation i : kIdealisations) {
         const WallResult r = analyse_wall(w, i);
+        for (const InterfaceCheck& c : r.interfaces) boundary_maxima += c.wedge_interior ? 0 : 1;
         const auto [fs_course, at] = course_sliding(r);
         const double fs_base = r.interfaces[0].fs_sliding;
         wide << ',' << fs_base << ',' << fs_course << ',' << r.fs_overturning;
@@ -250,6 +252,10 @@ int main(int argc, char** argv) {
     res.add({"trial wedge vs Coulomb closed form, battered back, n = 6", std::abs(p - closed) / closed, 0, 1e-6, "-",
              "Coulomb (1776), Craig's closed form", Check::at_most});
   }
+  // Every critical wedge of the table must be a true (interior) maximum: one on the boundary would
+  // mean a mechanism through the wall that the planar wedge does not represent.
+  res.add({"trial wedges with the maximum on the boundary (table)", double(boundary_maxima), 0, 0, "-",
+           "analysis/README.md, LE-2", Check::at_most});
   res.note("Critical n: the smallest number of courses whose minimum sliding FS over the base and the course "
            "interfaces is below 1 (searched up to 60); the table gives n = 3..9.");
   return res.write();
