@@ -464,6 +464,39 @@ void stability(Document& d, const ResultsSet& r) {
   d.sections.push_back(s);
 }
 
+// The contact model review: every case that ran a contact case through both models writes its
+// tables ("review"); one subsection per table, a row per model, the row red when it misses a
+// requirement of the case.
+void contact_review(Document& d, const ResultsSet& r) {
+  Section s{"contact-review", "Contact model review"};
+  s.blocks.push_back(Paragraph{
+      "Each contact case through both contact models: `particles` (the paper's, boundary particle against "
+      "boundary particle, eqs 19-27) and `surface` (each particle against the other body's outline, the same law). "
+      "Requirements in the column headers; a row is red when its model misses one."});
+  std::vector<Section> subs;
+  for (const auto& c : r.cases)
+    for (const auto& t : c.review) {
+      if (!t.is_object() || !t.contains("rows")) continue;
+      Section sub{"contact-review-" + slug(c.name) + "-" + std::to_string(subs.size()), t.value("title", c.name), 3};
+      Table table{{}, {}};
+      for (const auto& h : t.value("columns", nlohmann::json::array())) table.header.push_back(h.get<std::string>());
+      for (const auto& row : t["rows"]) {
+        std::vector<Cell> cells;
+        for (const auto& x : row.value("cells", nlohmann::json::array())) cells.push_back({x.get<std::string>()});
+        const auto p = row.find("passed");
+        const bool judged = p != row.end() && p->is_boolean();
+        if (!cells.empty() && judged) cells.front().style = p->get<bool>() ? Style::pass : Style::fail;
+        table.rows.push_back(cells);
+      }
+      sub.blocks.push_back(Paragraph{"From case " + c.name + " (" + c.tier + " tier).", Style::muted});
+      sub.blocks.push_back(table);
+      subs.push_back(sub);
+    }
+  if (subs.empty()) s.blocks.push_back(Paragraph{"No case wrote a contact model review.", Style::muted});
+  d.sections.push_back(s);
+  d.sections.insert(d.sections.end(), subs.begin(), subs.end());
+}
+
 void effects(Document& d, const ResultsSet& r) {
   Section s{"effects", "Effects and cost"};
   s.blocks.push_back(
@@ -650,6 +683,7 @@ Document build_report(const ResultsSet& r, const BaselineState& baseline, Plotte
   agreement(d, r, plotter);
   validation_uncertainty(d, r);
   cost(d, r, plotter);
+  contact_review(d, r);
   stability(d, r);
   effects(d, r);
   case_details(d, r);

@@ -64,6 +64,9 @@ struct CaseResult {
   // Optional: an ASME V&V 20 comparison ("vv20": S, D, E, u_num, u_input, u_D, u_val and the
   // meaning) and the input sensitivities behind u_input ("sensitivity": input, range, SRC).
   nlohmann::json vv20, sensitivity;
+  // Optional: tables for the contact model review ("review": [{title, columns, rows: [{cells,
+  // passed}]}]), a row per contact model.
+  nlohmann::json review;
 };
 
 // A results file that could not be read: shown in the report as a failure, never skipped silently.
