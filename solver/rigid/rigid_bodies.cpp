@@ -5,12 +5,40 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 namespace sph {
 
 RigidBodiesEffect::RigidBodiesEffect(const Scene& scene) : specs_(read_bodies(scene)) {
   if (specs_.empty()) throw InputError(scene.file + ": effect 'rigid_bodies' is named but the scene has no [[bodies]]");
   for (const auto& b : specs_) density_.push_back(scene.materials[static_cast<std::size_t>(b.material)].density);
+  check_overlaps(scene.file);
+}
+
+// Bodies that overlap at t = 0 store a contact energy no scene means: released, it flings them
+// apart. Allowed: the static overlap of resting contact, under 1e-5 m for the scenes' blocks
+// (Hertz overlap under a stack's weight) and far below 5 % of a boundary spacing (0.125 mm at the
+// paper's 2.5 mm), the bound used. Two fixed bodies never interact and may overlap.
+void RigidBodiesEffect::check_overlaps(const std::string& file) const {
+  auto world = [](const BodySpec& b) {
+    std::vector<Vec2> w;
+    const double c = std::cos(b.angle), s = std::sin(b.angle);
+    for (const auto& q : b.outline) w.push_back(b.centroid + Vec2(c * q.x() - s * q.y(), s * q.x() + c * q.y()));
+    return w;
+  };
+  for (std::size_t i = 0; i < specs_.size(); ++i)
+    for (std::size_t j = i + 1; j < specs_.size(); ++j) {
+      if (specs_[i].wall && specs_[j].wall) continue;
+      const double depth = penetration_depth(world(specs_[i]), world(specs_[j]));
+      const double allowed = 0.05 * std::min(specs_[i].spacing, specs_[j].spacing);
+      if (depth > allowed) {
+        std::ostringstream o;
+        o << file << ": [[bodies]] '" << specs_[i].name << "' and '" << specs_[j].name << "' overlap by " << depth
+          << " m at t = 0; allowed: the static overlap of resting contact, at most " << allowed
+          << " m (5 % of the smaller boundary spacing); place the outlines touching or apart";
+        throw InputError(o.str());
+      }
+    }
 }
 
 void RigidBodiesEffect::initialise(State& s) {

@@ -31,6 +31,7 @@ class RigidBodiesEffect : public Effect {
   static void place_particles(RigidBodies& r, std::size_t body);
 
  private:
+  void check_overlaps(const std::string& file) const;
   std::vector<BodySpec> specs_;
   std::vector<bool> active_;   // bodies that move in the current step
   std::vector<double> density_;

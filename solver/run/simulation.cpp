@@ -293,6 +293,21 @@ void Simulation::check_guards() const {
       << " s at t = " << state_.t << " s; likely cause: a particle or body accelerating without bound";
     throw RunAborted(o.str());
   }
+  // A moving body's particle outside the domain: the same guard as a soil particle's.
+  const auto& P = state_.rigid.particles;
+  for (const auto& b : state_.rigid.bodies) {
+    if (b.wall()) continue;
+    for (std::size_t i = b.first; i < b.first + b.count; ++i) {
+      const Vec2& x = P.x[i];
+      if (!(x.x() < lo.x() || x.y() < lo.y() || x.x() > hi.x() || x.y() > hi.y())) continue;
+      std::ostringstream o;
+      o << "guard 'left the domain': body '" << b.name << "' has a particle at (" << x.x() << ", " << x.y()
+        << ") m at t = " << state_.t << " s, outside [domain] min/max (its centre at (" << b.com.x() << ", "
+        << b.com.y() << ") m, speed " << b.vel.norm() << " m/s); likely cause: an instability (lower time.cfl or "
+        << "[contact] dt_factor) or a domain too small for the run-out (enlarge domain.max/min)";
+      throw RunAborted(o.str());
+    }
+  }
   for (const auto& b : state_.rigid.bodies)
     if (!b.com.allFinite() || !b.vel.allFinite() || !std::isfinite(b.angle) || !std::isfinite(b.omega)) {
       std::ostringstream o;

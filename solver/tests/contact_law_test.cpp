@@ -20,7 +20,7 @@ const char* kMaterials =
     "[[materials]]\nname = \"a\"\ndensity = 1000.0\nyoung_modulus = 1.0e7\npoisson_ratio = 0.25\n"
     "[[materials]]\nname = \"b\"\ndensity = 3000.0\nyoung_modulus = 2.0e7\npoisson_ratio = 0.35\n";
 
-std::string two_discs(const std::string& effects, const std::string& extra, double x2 = 0.014) {
+std::string two_discs(const std::string& effects, const std::string& extra, double x2 = 0.0146) {
   return "effects = [" + effects + "]\n[domain]\nmin = [-1.0, -1.0]\nmax = [1.0, 1.0]\n[time]\nend = 0.01\n"
          "[output]\nvtk = false\n" + std::string(kMaterials) + extra +
          "[[bodies]]\nname = \"p\"\nmaterial = \"a\"\ndisc = {centre = [0.0, 0.0], diameter = 0.01}\n"
@@ -49,14 +49,15 @@ ContactSide side(double E, double nu, double h, double m, Vec2 x, Vec2 v) {
 
 }  // namespace
 
-// Two discs overlapping by 1 mm at rest: the force on each body is K delta^1.5 along the line of
+// Two discs overlapping by 0.4 mm at rest (4 % of the smaller disc: within the static overlap a
+// scene may start with): the force on each body is K delta^1.5 along the line of
 // centres, equal and opposite, no torque (central force through both coms); round-off only.
 TEST(ContactLaw, NormalForceIsKDelta15ThroughTheWholeEffect) {
   Simulation sim(parse_scene(two_discs("\"rigid_bodies\", \"contact.block_block\"", "[contact]\ndamping_ratio = 0.0\n"),
                              "pair.toml"));
   const auto& b = sim.state().rigid.bodies;
   const double K = expected_K(1e7, 0.25, 2e7, 0.35, 0.01, 0.02);
-  const double delta = 0.015 - 0.014, F = K * std::pow(delta, 1.5);
+  const double delta = 0.015 - 0.0146, F = K * std::pow(delta, 1.5);
   EXPECT_NEAR(b[0].force_fast.x(), -F, 1e-9 * F);
   EXPECT_NEAR(b[0].force_fast.y(), 0.0, 1e-12 * F);
   EXPECT_NEAR(b[1].force_fast.x(), F, 1e-9 * F);
