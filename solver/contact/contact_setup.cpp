@@ -23,7 +23,7 @@ static std::string model_key(ContactKind kind) { return contact_effect_name(kind
 static const std::vector<std::string> kModels = {"particles", "surface"};
 
 static ContactModel read_model(Keys& k, ContactKind kind) {
-  const std::string all = k.text("model", kModels, "particles");
+  const std::string all = k.text("model", kModels, "surface");
   return k.text(model_key(kind), kModels, all) == "surface" ? ContactModel::surface : ContactModel::particles;
 }
 
@@ -59,7 +59,7 @@ ContactSetup::ContactSetup(const Scene& scene, ContactKind kind_)
   Keys k = scene.section("contact");
   model = read_model(k, kind);
   for (ContactKind other : {ContactKind::soil_block, ContactKind::block_block, ContactKind::block_wall})
-    k.text(model_key(other), kModels, "particles");  // the other kinds' overrides: checked here too
+    k.text(model_key(other), kModels, "surface");  // the other kinds' overrides: checked here too
   zeta_n = k.number("damping_ratio", "-", Range::non_negative());
   zeta_s = k.number("tangential_damping_ratio", "-", Range::non_negative(), zeta_n);
   dt_factor = k.number("dt_factor", "-", {0.0, 1.0, true, false}, 0.2);

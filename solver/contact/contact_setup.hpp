@@ -22,7 +22,8 @@ enum class ContactModel { particles, surface };
 
 std::string contact_effect_name(ContactKind kind);
 // The model a scene asks for one kind: [contact] <kind>_model (e.g. block_block_model), else
-// [contact] model, else particles.
+// [contact] model, else surface (the default: verification/sliding_block, flat_stop and
+// block_stack measure the friction the scene sets only with it; README there).
 ContactModel contact_model(const Scene& scene, ContactKind kind);
 
 class ContactSetup {

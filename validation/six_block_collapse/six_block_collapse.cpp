@@ -64,7 +64,6 @@ int main(int argc, char** argv) {
                  level.c_str());
     return 2;
   }
-  const bool fine = level == "fine";  // the paper's resolution: the judged level
   CaseResults res(argc, argv, "validation",
                   "With the paper's inputs (sect. 3-4) the final run-out of Block No. 1 (the farthest-travelling "
                   "block) shall lie within 5 % of the experiment's ~68 cm from the left-most boundary at the paper's "
@@ -81,7 +80,7 @@ int main(int argc, char** argv) {
   const wall::Result r = wall::run(scene, wall::Inputs{}, opt);
 
   const std::string src_exp = "experiment, paper sect. 4 (~68 cm), data/six_block/reference.csv";
-  const std::string src = "VV-CASES.md W1";
+  const std::string src = "case requirement (README)";
   if (!r.completed) res.note("run stopped by a guard: " + r.diagnosis);
   res.add({"run completed without a guard stop", r.completed ? 1.0 : 0.0, 1.0, 1.0, "-", src, Check::at_least});
   res.add({"reached rest (KE < 1e-4 of peak) before the end time", r.at_rest ? 1.0 : 0.0, 1.0, 1.0, "-", src, Check::at_least});
@@ -90,10 +89,10 @@ int main(int argc, char** argv) {
   res.add({"geostatic KE at release / (M_soil g H)", r.ke_release_ratio, 0.0, 1e-6, "-", "README (stated criterion)", Check::at_most});
 
   const wall::Block& no1 = r.final[static_cast<std::size_t>(r.farthest)];
-  // 5 % of 68 cm = 3.4 cm: the tolerance the issue states for the paper's resolution; the coarse
-  // level is reported as information (its error is the numerical uncertainty, six_block_uncertainty).
+  // 5 % of 68 cm = 3.4 cm: the requirement, judged at every level (a miss is red wherever it is
+  // measured); the coarse level's numerical uncertainty is estimated in six_block_uncertainty.
   res.add({"run-out of Block No. 1 (farthest block front) vs experiment", no1.front, kRunoutExperiment, 0.05, "m", src_exp,
-           fine ? Check::relative : Check::info});
+           Check::relative});
   res.add({"run-out of Block No. 1 vs the paper's SPH", no1.front, kRunoutPaperSph, 0.05, "m", "paper sect. 4 (67.5 cm)", Check::info});
   res.add({"run-out error vs experiment", no1.front - kRunoutExperiment, NAN, 0, "m", src_exp, Check::info});
   res.add({"run-out error vs the paper's SPH", no1.front - kRunoutPaperSph, NAN, 0, "m", "paper sect. 4", Check::info});

@@ -5,6 +5,7 @@
 #include "analysis/order_fit.hpp"
 #include "contact/contact_law.hpp"
 #include "contact/particle_contact.hpp"
+#include "contact/surface_contact.hpp"
 #include "io/results.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
@@ -29,7 +30,8 @@ namespace {
 
 constexpr double D = 0.01, rho = 2000, E = 1e7, nu = 0.3;  // disc diameter (m), material
 
-std::string header(const std::string& effects, double zeta, double dt, double end, bool gravity) {
+std::string header(const std::string& effects, double zeta, double dt, double end, bool gravity,
+                   const std::string& model = "particles", double dt_factor = 0.2) {
   std::ostringstream o;
   o.precision(17);
   o << "effects = [" << effects << "]\n[domain]\nmin = [-1.0, -1.0]\nmax = [1.0, 1.0]\n[time]\nend = " << end << '\n';
@@ -37,24 +39,25 @@ std::string header(const std::string& effects, double zeta, double dt, double en
   o << "[output]\nvtk = false\n";
   if (gravity) o << "[gravity]\nacceleration = [0.0, -9.81]\n";
   o << "[[materials]]\nname = \"disc\"\ndensity = " << rho << "\nyoung_modulus = " << E << "\npoisson_ratio = " << nu
-    << "\n[contact]\ndamping_ratio = " << zeta << '\n';
+    << "\n[contact]\ndamping_ratio = " << zeta << "\nmodel = \"" << model << "\"\ndt_factor = " << dt_factor << "\n";
   return o.str();
 }
 
 // Two equal discs approaching at v0 (relative), 0.1 D apart; or one disc onto a fixed wall whose
 // particles are D apart, so only the one under the disc can touch (sqrt((D - delta)^2 + D^2) > D).
-std::string impact_scene(bool wall, double v0, double zeta, double dt, double end) {
+std::string impact_scene(bool wall, double v0, double zeta, double dt, double end, const std::string& model,
+                         double dt_factor) {
   std::ostringstream o;
   o.precision(17);
   const double gap = 0.1 * D;
   if (!wall) {
-    o << header("\"rigid_bodies\", \"contact.block_block\"", zeta, dt, end, false)
+    o << header("\"rigid_bodies\", \"contact.block_block\"", zeta, dt, end, false, model, dt_factor)
       << "[[bodies]]\nname = \"left\"\nmaterial = \"disc\"\nvelocity = [" << 0.5 * v0 << ", 0.0]\n"
       << "disc = {centre = [0.0, 0.0], diameter = " << D << "}\n"
       << "[[bodies]]\nname = \"right\"\nmaterial = \"disc\"\nvelocity = [" << -0.5 * v0 << ", 0.0]\n"
       << "disc = {centre = [" << D + gap << ", 0.0], diameter = " << D << "}\n";
   } else {
-    o << header("\"rigid_bodies\", \"contact.block_wall\"", zeta, dt, end, false)
+    o << header("\"rigid_bodies\", \"contact.block_wall\"", zeta, dt, end, false, model, dt_factor)
       << "[[bodies]]\nname = \"disc\"\nmaterial = \"disc\"\nvelocity = [0.0, " << -v0 << "]\n"
       << "disc = {centre = [0.0, " << 0.5 * D + gap << "], diameter = " << D << "}\n"
       << "[[bodies]]\nname = \"wall\"\nmaterial = \"disc\"\nfixed = true\nboundary_spacing = " << D << '\n'
@@ -67,7 +70,9 @@ struct Law {
   double K, m_eff;
 };
 
-Law law_of(bool wall) {
+// Surface model: two discs meet as in the particle model; a disc meets the wall's outline, a disc
+// of diameter D on a flat (h* = D, contact/contact_law.hpp: surface_law).
+Law law_of(bool wall, const std::string& model = "particles") {
   Material m;
   m.young = E;
   m.poisson = nu;
@@ -76,7 +81,7 @@ Law law_of(bool wall) {
   const double mass = rho * std::numbers::pi * D * D / 4;
   a.mass = mass;
   b.mass = wall ? INFINITY : mass;
-  const PairLaw l = pair_law(a, b);
+  const PairLaw l = wall && model == "surface" ? surface_law(a, b) : pair_law(a, b);
   return {l.K, l.m_eff};
 }
 
@@ -131,6 +136,7 @@ Reference reference(const Law& law, double v0, double zeta) {
 
 struct Impact {
   double delta_max = 0, t_c = 0, restitution = 0, max_law_error = 0, energy_drift = 0, energy_final = 0;
+  double dt_in_contact = 0;  // the smallest step taken while in contact
   double wall_s = 0;
   std::size_t steps = 0;
   std::vector<double> t, delta, force;  // the force-overlap series
@@ -138,11 +144,13 @@ struct Impact {
 
 // Runs one impact; the overlap is (h_a + h_i)/2 - d from the bodies' positions and the force is
 // the contact force on the (first) disc, so the law is checked on what the effect really did.
-Impact run_impact(bool wall, double v0, double zeta, double dt, bool keep_series) {
-  const Law law = law_of(wall);
+// dt = 0: the adaptive step, dt_factor sqrt(m*/k) (contact/particle_contact.hpp).
+Impact run_impact(bool wall, double v0, double zeta, double dt, bool keep_series, const std::string& model = "particles",
+                  double dt_factor = 0.2) {
+  const Law law = law_of(wall, model);
   const Reference guess = reference(law, v0, 0.0);
   const double end = (0.1 * D / v0 + 2 * guess.t_c) * (zeta > 0 ? 1.5 : 1.2);
-  Simulation sim(parse_scene(impact_scene(wall, v0, zeta, dt, end), "hertz_contact"));
+  Simulation sim(parse_scene(impact_scene(wall, v0, zeta, dt, end, model, dt_factor), "hertz_contact"));
   Impact r;
   const double e0 = sim.kinetic_energy();
   double t_in = NAN, t_out = NAN, prev_t = sim.state().t, prev_delta = -1;
@@ -164,7 +172,10 @@ Impact run_impact(bool wall, double v0, double zeta, double dt, bool keep_series
     // Linear interpolation of the zero crossings: delta is linear in t there (speed ~ v0), O(dt^2).
     if (prev_delta <= 0 && delta > 0) t_in = prev_t + (s.t - prev_t) * (-prev_delta) / (delta - prev_delta);
     if (prev_delta > 0 && delta <= 0) t_out = prev_t + (s.t - prev_t) * prev_delta / (prev_delta - delta);
-    const double e = sm.kinetic_energy() + sm.find_effect<ParticleContact>()->potential_energy(s);
+    if (delta > 0) r.dt_in_contact = r.dt_in_contact > 0 ? std::min(r.dt_in_contact, s.t - prev_t) : s.t - prev_t;
+    const Effect* contact = sm.find_effect<ParticleContact>();
+    if (!contact) contact = sm.find_effect<SurfaceContact>();
+    const double e = sm.kinetic_energy() + contact->potential_energy(s);
     r.energy_drift = std::max(r.energy_drift, std::abs(e - e0) / e0);
     if (keep_series) {
       r.t.push_back(s.t);
@@ -254,6 +265,23 @@ int main(int argc, char** argv) {
     res.series("force_overlap_" + tag, csv);
   }
 
+  // The surface model on the same impacts (its disc-wall law is a disc on a flat, h* = D): the
+  // same requirements against its own law.
+  for (bool wall : {false, true}) {
+    const std::string tag = std::string(wall ? "disc-wall" : "disc-disc") + " [surface]";
+    const Law law = law_of(wall, "surface");
+    const double dmax = std::pow(5 * law.m_eff * v0 * v0 / (4 * law.K), 0.4), tc = tc_const * dmax / v0;
+    const Impact r = run_impact(wall, v0, 0.0, tc / 200, false, "surface");
+    const double Fmax = law.K * std::pow(dmax, 1.5);
+    res.add({tag + ": max |F - K delta^1.5| / F_max", r.max_law_error / Fmax, 0.0, 1e-9, "-",
+             "eq. 19-20 with the 2D convention", Check::at_most});
+    res.add({tag + ": delta_max rel. error", std::abs(r.delta_max - dmax) / dmax, 0.0, 1e-3, "-", src, Check::at_most});
+    res.add({tag + ": t_c rel. error", std::abs(r.t_c - tc) / tc, 0.0, 1e-3, "-", src, Check::at_most});
+    res.add({tag + ": restitution (damping off)", r.restitution, 1.0, 1e-3, "-", "energy conservation", Check::absolute});
+    std::printf("  %s: delta_max %.6e (exact %.6e), t_c %.6e (exact %.6e), e %.7f, law err %.2e\n", tag.c_str(),
+                r.delta_max, dmax, r.t_c, tc, r.restitution, r.max_law_error / Fmax);
+  }
+
   // Time-step convergence (disc-disc, undamped) against rk8pd.
   {
     const Law law = law_of(false);
@@ -317,6 +345,35 @@ int main(int argc, char** argv) {
     res.add({"damped restitution: max |e - e_rk8pd|", worst, 0.0, 1e-3, "-", "rk8pd of the same law", Check::at_most});
     res.add({"damped restitution spread over v0 = 0.1..3 m/s", emax - emin, 0.0, 1e-3, "-",
              "scale invariance of the law (derived)", Check::at_most});
+  }
+
+  // Restitution at the adaptive step a scene gets (dt = dt_factor sqrt(m*/k), k at the largest
+  // overlap of the last step), over v0 = 0.1..5 m/s, zeta = 0.2, for dt_factor 0.2 (the default)
+  // down to 0.005: the spread with speed, and its cost in steps per contact. Reported, not judged:
+  // the requirement (spread < 1e-3) holds at the fixed step t_c/400 above.
+  {
+    const Law law = law_of(false);
+    std::ofstream o(res.file("restitution_adaptive.csv"));
+    o << "dt_factor,v0,restitution,reference,steps_per_contact\n";
+    nlohmann::json rows = nlohmann::json::array();
+    for (double f : {0.2, 0.1, 0.05, 0.02, 0.01, 0.005}) {
+      double emin = 1, emax = 0, steps = 0;
+      for (double v : {0.1, 0.3, 1.0, 3.0, 5.0}) {
+        const Reference ref = reference(law, v, 0.2);
+        const Impact r = run_impact(false, v, 0.2, 0.0, false, "particles", f);
+        const double per_contact = r.t_c / r.dt_in_contact;
+        emin = std::min(emin, r.restitution);
+        emax = std::max(emax, r.restitution);
+        steps = std::max(steps, per_contact);
+        o << f << ',' << v << ',' << r.restitution << ',' << ref.restitution << ',' << per_contact << '\n';
+      }
+      const std::string tag = "dt_factor " + std::to_string(f).substr(0, 5);
+      res.add({"restitution spread over v0 = 0.1..5 m/s, " + tag, emax - emin, NAN, 0, "-", "adaptive step", Check::info});
+      res.add({"steps per contact, " + tag, steps, NAN, 0, "-", "t_c / dt", Check::info});
+      std::printf("  adaptive step, %s: restitution %.5f..%.5f (spread %.2e), %.0f steps per contact\n", tag.c_str(), emin,
+                  emax, emax - emin, steps);
+    }
+    res.series("restitution_adaptive", res.file("restitution_adaptive.csv"));
   }
 
   // A block dropped on a fixed base under gravity, damping ratio 0.2: rebound and rest.
