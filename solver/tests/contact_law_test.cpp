@@ -53,7 +53,8 @@ ContactSide side(double E, double nu, double h, double m, Vec2 x, Vec2 v) {
 // scene may start with): the force on each body is K delta^1.5 along the line of
 // centres, equal and opposite, no torque (central force through both coms); round-off only.
 TEST(ContactLaw, NormalForceIsKDelta15ThroughTheWholeEffect) {
-  Simulation sim(parse_scene(two_discs("\"rigid_bodies\", \"contact.block_block\"", "[contact]\ndamping_ratio = 0.0\n"),
+  Simulation sim(parse_scene(
+      two_discs("\"rigid_bodies\", \"contact.block_block\"", "[contact]\ndamping_ratio = 0.0\nmodel = \"particles\"\n"),
                              "pair.toml"));
   const auto& b = sim.state().rigid.bodies;
   const double K = expected_K(1e7, 0.25, 2e7, 0.35, 0.01, 0.02);

@@ -88,6 +88,11 @@ int main(int argc, char** argv) {
   // speed of sqrt(2e-6 g H) = 1.7 mm/s, against ~1 m/s once the wall falls.
   res.add({"geostatic KE at release / (M_soil g H)", r.ke_release_ratio, 0.0, 1e-6, "-", "README (stated criterion)", Check::at_most});
 
+  // The experiment's sharper datum (paper sect. 3): the wall of 6 courses collapsed (5 stood).
+  res.add({"wall collapses (a block moves > 1.25 cm or turns > 15 deg)", r.collapsed ? 1.0 : 0.0, 1.0, 1.0, "-",
+           "experiment, paper sect. 3 (6 courses collapse)", Check::at_least});
+  res.add({"largest block displacement", r.largest_move, NAN, 0, "m", "", Check::info});
+  res.add({"largest block rotation", r.largest_turn_deg, NAN, 0, "deg", "", Check::info});
   const wall::Block& no1 = r.final[static_cast<std::size_t>(r.farthest)];
   // 5 % of 68 cm = 3.4 cm: the requirement, judged at every level (a miss is red wherever it is
   // measured); the coarse level's numerical uncertainty is estimated in six_block_uncertainty.

@@ -167,6 +167,11 @@ Result run(const std::string& scene_path, const Inputs& inputs, const Options& o
   r.final = blocks_of(st, ids);
   for (int i = 1; i < kBlocks; ++i)
     if (r.final[static_cast<std::size_t>(i)].front > r.final[static_cast<std::size_t>(r.farthest)].front) r.farthest = i;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(kBlocks); ++i) {
+    r.largest_move = std::max(r.largest_move, std::hypot(r.final[i].com_x - r.initial[i].com_x, r.final[i].com_y - r.initial[i].com_y));
+    r.largest_turn_deg = std::max(r.largest_turn_deg, std::abs(r.final[i].angle_deg - r.initial[i].angle_deg));
+  }
+  r.collapsed = r.largest_move > kCollapseMove || r.largest_turn_deg > kCollapseAngleDeg;
 
   // Soil: toe, free surface (highest particle + dx/2 in columns 2 dx wide), failure zone.
   const double dx = r.dx, w = 2 * dx;

@@ -54,6 +54,12 @@ struct Result {
   double ke_peak = 0;           // J/m, after the release
   std::array<Block, kBlocks> initial{}, final{};
   int farthest = 0;             // index (0 = bottom course) of the block with the largest front
+  // Stand or collapse, from the blocks' motion: collapsed when some block ends more than half a
+  // block height (1.25 cm) from where it started or turned by more than kCollapseAngleDeg. A wall
+  // that stands moves by millimetres and a few degrees (the blocks settle onto the soil); one that
+  // collapses travels ~15 cm (the experiment's Block No. 1 ends 15 cm beyond the wall's toe).
+  bool collapsed = false;
+  double largest_move = 0, largest_turn_deg = 0;  // the measures behind it
   double toe = 0;               // m, farthest soil particle + dx/2
   std::vector<std::array<double, 2>> surface;  // (x, height) of the final free surface
   double failure_area = 0;      // m^2/m, soil with plastic strain above kFailureStrain (current volume)
@@ -67,6 +73,8 @@ struct Result {
 // Accumulated equivalent plastic strain that marks "failed" soil: 5 %, far above the strain at first
 // yield (sigma/E ~ 3.5 kPa / 1.5 MPa = 0.2 % at the base) and far below the flow's O(1) strains.
 constexpr double kFailureStrain = 0.05;
+constexpr double kCollapseMove = 0.0125;     // m, half a block height
+constexpr double kCollapseAngleDeg = 15.0;   // deg: beyond the few degrees a standing wall settles by
 
 Result run(const std::string& scene_path, const Inputs& inputs, const Options& options);
 
