@@ -146,6 +146,9 @@ void SurfaceContact::forces(State& s) {
   RigidBodies& rigid = s.rigid;
   BoundaryParticles& P = rigid.particles;
   const bool soil = setup_.kind == ContactKind::soil_block;
+  rotation_.resize(rigid.bodies.size());  // each body's orientation, once per call, not per candidate
+  for (std::size_t b = 0; b < rigid.bodies.size(); ++b)
+    rotation_[b] = {std::cos(rigid.bodies[b].angle), std::sin(rigid.bodies[b].angle)};
   for (auto& c : candidates_) {
     const RigidBody& B = rigid.bodies[c.body];
     const Vec2 x = soil ? s.soil.x[c.particle] : P.x[c.particle];
@@ -162,7 +165,7 @@ void SurfaceContact::forces(State& s) {
       f = contact_force(c.law, a, b, c.parameters, c.shear, s.dt);
       point = b.x;
     } else {
-      const double co = std::cos(B.angle), sn = std::sin(B.angle);
+      const double co = rotation_[c.body].first, sn = rotation_[c.body].second;
       const Vec2 d = x - B.com;
       const OutlinePoint o = nearest_on_outline(B.outline, Vec2(co * d.x() + sn * d.y(), -sn * d.x() + co * d.y()));
       const double delta = c.law.reach - o.distance;

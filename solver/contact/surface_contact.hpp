@@ -66,6 +66,7 @@ class SurfaceContact : public Effect {
   std::vector<PairLaw> laws_;    // every kind of pair that can occur (stable step, search radius)
   double radius_ = 0;
   std::vector<Candidate> candidates_;
+  std::vector<std::pair<double, double>> rotation_;  // cos, sin of each body's angle
   std::unordered_map<std::uint64_t, Vec2> shear_;  // springs between a rebuild and the next / a restore
   std::uint64_t generation_ = 0;
   bool built_ = false;
