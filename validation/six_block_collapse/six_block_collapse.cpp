@@ -20,7 +20,7 @@ namespace {
 constexpr double kRunoutExperiment = 0.68;  // m, "~68cm" from the left-most boundary (paper sect. 4)
 constexpr double kRunoutPaperSph = 0.675;   // m, the paper's SPH (sect. 4)
 
-void write_blocks(const std::string& path, const std::array<wall::Block, wall::kBlocks>& blocks) {
+void write_blocks(const std::string& path, const std::vector<wall::Block>& blocks) {
   std::ofstream o(path);
   for (const auto& b : blocks) {
     for (int v = 0; v <= 4; ++v) o << b.corners[static_cast<std::size_t>(v % 4)][0] << ',' << b.corners[static_cast<std::size_t>(v % 4)][1] << '\n';
@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
   nlohmann::json table = nlohmann::json::array();
   std::ofstream bt(res.file("blocks_final_" + level + ".csv"));
   bt << "course,front_initial_m,front_final_m,x_com_m,y_com_m,rotation_deg\n";
-  for (int i = 0; i < wall::kBlocks; ++i) {
+  for (int i = 0; i < static_cast<int>(r.final.size()); ++i) {
     const auto& b = r.final[static_cast<std::size_t>(i)];
     const auto& b0 = r.initial[static_cast<std::size_t>(i)];
     bt << i + 1 << ',' << b0.front << ',' << b.front << ',' << b.com_x << ',' << b.com_y << ',' << b.angle_deg << '\n';

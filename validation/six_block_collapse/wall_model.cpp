@@ -19,7 +19,41 @@ namespace {
 using sph::RigidBody;
 using sph::State;
 
-constexpr double kHeight = 0.15;  // m, model ground (paper sect. 3)
+// The scene's regular wall (data/scenes/six_block_collapse.toml header): course k (0 = bottom)
+// spans x in [kHeel - kSetback k, kHeel + kWidth - kSetback k], y in [kCourse k, kCourse (k + 1)].
+constexpr double kHeel = 0.500, kWidth = 0.032, kCourse = 0.025, kSetback = 0.013;  // m
+
+// The scene rewritten for a wall of n courses: blocks above n dropped, blocks up to n made as
+// copies of the top one moved course by course, the soil's stepped polygon rebuilt to the top of
+// course n.
+void set_courses(toml::table& t, int n) {
+  auto& bodies = *t["bodies"].as_array();
+  toml::table top;
+  toml::array kept;
+  for (auto& b : bodies) {
+    const std::string name = *(*b.as_table())["name"].value<std::string>();
+    if (name == "block" + std::to_string(kCourses)) top = *b.as_table();
+    if (name.rfind("block", 0) != 0) kept.push_back(*b.as_table());
+  }
+  for (int k = 0; k < n; ++k) {
+    toml::table b = top;
+    b.insert_or_assign("name", "block" + std::to_string(k + 1));
+    const double x0 = kHeel - kSetback * k, y0 = kCourse * k;
+    b.insert_or_assign("rectangle", toml::table{{"min", toml::array{x0, y0}}, {"max", toml::array{x0 + kWidth, y0 + kCourse}}});
+    kept.push_back(b);
+  }
+  bodies = kept;
+  toml::array poly{toml::array{0.0, 0.0}};
+  for (int k = 0; k < n; ++k) {
+    const double x = kHeel - kSetback * k;
+    poly.push_back(toml::array{x, kCourse * k});
+    poly.push_back(toml::array{x, kCourse * (k + 1)});
+  }
+  poly.push_back(toml::array{0.0, kCourse * n});
+  auto& soil = *(*t["soil"].as_array()).get(0)->as_table();
+  soil.insert_or_assign("polygon", poly);
+  soil.insert_or_assign("surface_y", kCourse * n);
+}
 
 // The scene with the uncertain inputs written in: the soil material (the first [[materials]]) and
 // the three block friction coefficients of [friction] pairs.
@@ -63,9 +97,9 @@ Block block_of(const State& s, std::size_t body) {
   return k;
 }
 
-std::array<Block, kBlocks> blocks_of(const State& s, const std::vector<std::size_t>& ids) {
-  std::array<Block, kBlocks> out{};
-  for (int i = 0; i < kBlocks; ++i) out[static_cast<std::size_t>(i)] = block_of(s, ids[static_cast<std::size_t>(i)]);
+std::vector<Block> blocks_of(const State& s, const std::vector<std::size_t>& ids) {
+  std::vector<Block> out;
+  for (const std::size_t id : ids) out.push_back(block_of(s, id));
   return out;
 }
 
@@ -75,6 +109,8 @@ Result run(const std::string& scene_path, const Inputs& inputs, const Options& o
   auto table = scene_table(scene_path, inputs);
   if (opt.end_time > 0) (*table)["time"].as_table()->insert_or_assign("end", opt.end_time);
   if (!opt.contact_model.empty()) (*table)["contact"].as_table()->insert_or_assign("model", opt.contact_model);
+  const int courses = opt.courses > 0 ? opt.courses : kCourses;
+  if (courses != kCourses) set_courses(*table, courses);
   if (opt.spacing_scale != 1) {  // a refined level: every spacing scaled, the geometry unchanged
     for (auto& soil : *(*table)["soil"].as_array()) {
       auto& t = *soil.as_table();
@@ -95,7 +131,7 @@ Result run(const std::string& scene_path, const Inputs& inputs, const Options& o
   // The six blocks: the bodies named block1 ... block6 (bottom course first), all held until the
   // same release time.
   std::vector<std::size_t> ids;
-  for (int i = 1; i <= kBlocks; ++i) {
+  for (int i = 1; i <= courses; ++i) {
     const std::string want = "block" + std::to_string(i);
     const auto it = std::find_if(st.rigid.bodies.begin(), st.rigid.bodies.end(), [&](const RigidBody& b) { return b.name == want; });
     if (it == st.rigid.bodies.end() || it->outline.size() != 4)
@@ -108,13 +144,13 @@ Result run(const std::string& scene_path, const Inputs& inputs, const Options& o
   r.initial = blocks_of(st, ids);
   double soil_mass = 0;
   for (double m : st.soil.m) soil_mass += m;
-  const double energy_scale = soil_mass * kG * kHeight;
+  const double energy_scale = soil_mass * kG * kCourse * courses;  // M g H, H the soil's height
 
   std::ofstream ts;
   if (!opt.series_csv.empty()) {
     ts.open(opt.series_csv);
     ts << "t_after_release_s,kinetic_J_per_m";
-    for (int i = 1; i <= kBlocks; ++i) ts << ",front" << i << "_m,y" << i << "_m,angle" << i << "_deg";
+    for (int i = 1; i <= courses; ++i) ts << ",front" << i << "_m,y" << i << "_m,angle" << i << "_deg";
     ts << '\n';
   }
   constexpr double kSampleEvery = 2e-3;  // s of the time series
@@ -165,9 +201,9 @@ Result run(const std::string& scene_path, const Inputs& inputs, const Options& o
   r.steps = st.step;
   r.t_end = st.t;
   r.final = blocks_of(st, ids);
-  for (int i = 1; i < kBlocks; ++i)
+  for (int i = 1; i < courses; ++i)
     if (r.final[static_cast<std::size_t>(i)].front > r.final[static_cast<std::size_t>(r.farthest)].front) r.farthest = i;
-  for (std::size_t i = 0; i < static_cast<std::size_t>(kBlocks); ++i) {
+  for (std::size_t i = 0; i < r.final.size(); ++i) {
     r.largest_move = std::max(r.largest_move, std::hypot(r.final[i].com_x - r.initial[i].com_x, r.final[i].com_y - r.initial[i].com_y));
     r.largest_turn_deg = std::max(r.largest_turn_deg, std::abs(r.final[i].angle_deg - r.initial[i].angle_deg));
   }

@@ -10,7 +10,7 @@
 
 namespace wall {
 
-constexpr int kBlocks = 6;
+constexpr int kCourses = 6;  // the paper's wall
 constexpr double kG = 9.81;  // m/s^2, the scene's gravity (unit weight -> density)
 
 // The inputs the uncertainty study varies; the defaults are the paper's values (sect. 3-4).
@@ -28,6 +28,10 @@ struct Options {
   double end_time = 0;                 // s; 0: the scene's time.end
   double spacing_scale = 1;            // multiplies the soil spacing and every body's boundary spacing
   std::string contact_model;           // "particles" or "surface" for every contact kind; empty: the scene's
+  // Courses of the wall: 0 = the scene's six. Otherwise the scene's regular wall with n courses
+  // (blocks 3.2 x 2.5 cm, set back 1.3 cm a course toward the soil) and the soil filled to the top
+  // of course n (H = 2.5 n cm), stepped behind the wall as in the scene.
+  int courses = 0;
 };
 
 // A block's physical outline (the particle polygon grown by half its boundary spacing).
@@ -42,7 +46,7 @@ struct Block {
 struct Snapshot {
   double t = 0;  // s after the release
   std::vector<std::array<double, 3>> soil;  // x, y, accumulated plastic strain
-  std::array<Block, kBlocks> blocks{};
+  std::vector<Block> blocks;
 };
 
 struct Result {
@@ -52,7 +56,7 @@ struct Result {
   std::size_t soil_particles = 0, boundary_particles = 0, steps = 0;
   double ke_release_ratio = 0;  // KE at release / (M_soil g H): the geostatic criterion
   double ke_peak = 0;           // J/m, after the release
-  std::array<Block, kBlocks> initial{}, final{};
+  std::vector<Block> initial, final;  // bottom course first
   int farthest = 0;             // index (0 = bottom course) of the block with the largest front
   // Stand or collapse, from the blocks' motion: collapsed when some block ends more than half a
   // block height (1.25 cm) from where it started or turned by more than kCollapseAngleDeg. A wall
