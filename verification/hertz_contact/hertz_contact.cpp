@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -235,6 +236,18 @@ int main(int argc, char** argv) {
 
   // Undamped impacts at a dt of t_c/200 (leapfrog error ~ (dt/t_c)^2 ~ 2.5e-5 relative).
   const double v0 = 1.0;
+  // The contact model review: per model, disc-disc and disc-wall delta_max error and restitution.
+  std::map<std::string, std::vector<std::string>> review;
+  std::map<std::string, bool> review_ok;
+  auto review_add = [&](const std::string& model, double err_d, double err_t, double e) {
+    char b[96];
+    std::snprintf(b, sizeof b, "%.1e / %.1e / %.7f", err_d, err_t, e);
+    auto& cells = review[model];
+    if (cells.empty()) cells.push_back(model);
+    cells.push_back(b);
+    const bool ok = err_d <= 1e-3 && err_t <= 1e-3 && std::abs(e - 1) <= 1e-3;
+    review_ok[model] = (review_ok.count(model) ? review_ok[model] : true) && ok;
+  };
   for (bool wall : {false, true}) {
     const std::string tag = wall ? "disc-wall" : "disc-disc";
     const Law law = law_of(wall);
@@ -256,6 +269,7 @@ int main(int argc, char** argv) {
     res.add({tag + ": t_c", r.t_c, tc, 0, "s", src, Check::info});
     std::printf("  %s: delta_max %.6e (exact %.6e), t_c %.6e (exact %.6e), e %.7f, law err %.2e, energy drift %.2e\n",
                 tag.c_str(), r.delta_max, dmax, r.t_c, tc, r.restitution, r.max_law_error / Fmax, r.energy_drift);
+    review_add("particles", std::abs(r.delta_max - dmax) / dmax, std::abs(r.t_c - tc) / tc, r.restitution);
     const std::string csv = res.file("force_overlap_" + tag + ".csv");
     std::ofstream o(csv);
     o << "t,delta,force,law\n";
@@ -280,6 +294,16 @@ int main(int argc, char** argv) {
     res.add({tag + ": restitution (damping off)", r.restitution, 1.0, 1e-3, "-", "energy conservation", Check::absolute});
     std::printf("  %s: delta_max %.6e (exact %.6e), t_c %.6e (exact %.6e), e %.7f, law err %.2e\n", tag.c_str(),
                 r.delta_max, dmax, r.t_c, tc, r.restitution, r.max_law_error / Fmax);
+    review_add("surface", std::abs(r.delta_max - dmax) / dmax, std::abs(r.t_c - tc) / tc, r.restitution);
+  }
+  {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const std::string m : {"particles", "surface"}) rows.push_back({{"cells", review[m]}, {"passed", review_ok[m]}});
+    res.extra()["review"] = nlohmann::json::array(
+        {{{"title", "Hertz impact of discs (undamped, v0 = 1 m/s, dt = t_c/200; the surface model's disc-wall law is a disc on a flat)"},
+          {"columns", {"model", "disc-disc: delta_max error / t_c error / restitution (1e-3, 1e-3, 1 +- 1e-3)",
+                       "disc-wall: delta_max error / t_c error / restitution"}},
+          {"rows", rows}}});
   }
 
   // Time-step convergence (disc-disc, undamped) against rk8pd.
@@ -355,6 +379,7 @@ int main(int argc, char** argv) {
     const Law law = law_of(false);
     std::ofstream o(res.file("restitution_adaptive.csv"));
     o << "dt_factor,v0,restitution,reference,steps_per_contact\n";
+    nlohmann::json adaptive_rows = nlohmann::json::array();
     nlohmann::json rows = nlohmann::json::array();
     for (double f : {0.2, 0.1, 0.05, 0.02, 0.01, 0.005}) {
       double emin = 1, emax = 0, steps = 0;
@@ -368,12 +393,19 @@ int main(int argc, char** argv) {
         o << f << ',' << v << ',' << r.restitution << ',' << ref.restitution << ',' << per_contact << '\n';
       }
       const std::string tag = "dt_factor " + std::to_string(f).substr(0, 5);
+      char cell[96];
+      std::snprintf(cell, sizeof cell, "%.2e", emax - emin);
+      adaptive_rows.push_back({{"cells", {tag.substr(10), cell, std::to_string(static_cast<int>(std::lround(steps)))}}});
       res.add({"restitution spread over v0 = 0.1..5 m/s, " + tag, emax - emin, NAN, 0, "-", "adaptive step", Check::info});
       res.add({"steps per contact, " + tag, steps, NAN, 0, "-", "t_c / dt", Check::info});
       std::printf("  adaptive step, %s: restitution %.5f..%.5f (spread %.2e), %.0f steps per contact\n", tag.c_str(), emin,
                   emax, emax - emin, steps);
     }
     res.series("restitution_adaptive", res.file("restitution_adaptive.csv"));
+    res.extra()["review"].push_back(
+        {{"title", "Damped restitution (zeta 0.2) over v0 = 0.1-5 m/s at the adaptive step: spread against dt_factor (either model: disc-disc)"},
+         {"columns", {"dt_factor", "restitution spread over v0", "steps per contact"}},
+         {"rows", adaptive_rows}});
   }
 
   // A block dropped on a fixed base under gravity, damping ratio 0.2: rebound and rest.
