@@ -1,10 +1,12 @@
 #include "contact/contact_setup.hpp"
 
 #include "core/error.hpp"
+#include "io/binary.hpp"
 #include "rigid/body_spec.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace sph {
@@ -102,6 +104,23 @@ ContactSide ContactSetup::soil_side(const State& s, std::size_t a) const {
   return side;
 }
 
+std::vector<ContactSide> ContactSetup::lightest_soil_sides(const State& s) const {
+  std::vector<double> lightest(materials.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t a = 0; a < s.soil.size(); ++a) {
+    auto& m = lightest[static_cast<std::size_t>(s.soil.material[a])];
+    m = std::min(m, s.soil.m[a]);
+  }
+  std::vector<ContactSide> out;
+  for (std::size_t m = 0; m < materials.size(); ++m)
+    if (std::isfinite(lightest[m])) {
+      ContactSide side = material_side(materials[m]);
+      side.spacing = soil_spacing;
+      side.mass = lightest[m];
+      out.push_back(side);
+    }
+  return out;
+}
+
 ContactParameters ContactSetup::parameters(int ma, int mb) const {
   ContactParameters p;
   p.damping_ratio = zeta_n;
@@ -117,6 +136,31 @@ bool ContactSetup::covers(const RigidBody& a, const RigidBody& b) const {
   if (kind == ContactKind::block_block) return !a.wall() && !b.wall();
   if (kind == ContactKind::block_wall) return a.wall() != b.wall();
   return false;
+}
+
+void save_springs(std::ostream& o, const Springs& springs, double max_overlap, double energy) {
+  std::vector<std::uint64_t> keys;
+  std::vector<Vec2> values;
+  for (const auto& [k, v] : springs) {
+    keys.push_back(k);
+    values.push_back(v);
+  }
+  binary::put(o, keys);
+  binary::put(o, values);
+  binary::put(o, max_overlap);
+  binary::put(o, energy);
+}
+
+void restore_springs(std::istream& i, Springs& springs, double& max_overlap, double& energy) {
+  std::vector<std::uint64_t> keys;
+  std::vector<Vec2> values;
+  binary::get(i, keys);
+  binary::get(i, values);
+  binary::get(i, max_overlap);
+  binary::get(i, energy);
+  if (keys.size() != values.size()) throw std::runtime_error("checkpoint is corrupt (contact history)");
+  springs.clear();
+  for (std::size_t k = 0; k < keys.size(); ++k) springs.emplace(keys[k], values[k]);
 }
 
 }  // namespace sph

@@ -9,8 +9,11 @@
 #include "run/state.hpp"
 #include "scene/scene.hpp"
 
+#include <cstdint>
+#include <iosfwd>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace sph {
@@ -42,6 +45,8 @@ class ContactSetup {
   ContactSide body_side(const State& s, std::size_t body) const;
   // The same for a soil particle.
   ContactSide soil_side(const State& s, std::size_t particle) const;
+  // One side per soil material present, with its lightest particle's mass: what bounds the step.
+  std::vector<ContactSide> lightest_soil_sides(const State& s) const;
   ContactParameters parameters(int material_a, int material_b) const;
   // True when this kind of contact acts between bodies a and b (two blocks; a block and a wall).
   bool covers(const RigidBody& a, const RigidBody& b) const;
@@ -49,5 +54,11 @@ class ContactSetup {
   // boundary.walls, which a second, contact, support would double).
   bool covers_soil(const RigidBody& b) const { return kind == ContactKind::soil_block && !b.wall(); }
 };
+
+// Checkpoint of a contact effect's history: its tangential springs keyed by pair, the largest
+// overlap of the last step (it sets the stable step) and the stored energy.
+using Springs = std::unordered_map<std::uint64_t, Vec2>;
+void save_springs(std::ostream& o, const Springs& springs, double max_overlap, double energy);
+void restore_springs(std::istream& i, Springs& springs, double& max_overlap, double& energy);
 
 }  // namespace sph

@@ -1,7 +1,6 @@
 #include "contact/particle_contact.hpp"
 
 #include "core/error.hpp"
-#include "io/binary.hpp"
 
 #include <algorithm>
 #include <sstream>
@@ -18,21 +17,8 @@ void ParticleContact::initialise(State& s) {
     throw InputError("effect '" + name() + "' found no bodies: list 'rigid_bodies' before it in effects");
   const auto& bodies = s.rigid.bodies;
   for (std::size_t i = 0; i < bodies.size(); ++i) {
-    if (setup_.kind == Kind::soil_block && !bodies[i].wall()) {
-      // The lightest soil particle of each material bounds the step.
-      std::vector<double> lightest(setup_.materials.size(), std::numeric_limits<double>::infinity());
-      for (std::size_t a = 0; a < s.soil.size(); ++a) {
-        auto& m = lightest[static_cast<std::size_t>(s.soil.material[a])];
-        m = std::min(m, s.soil.m[a]);
-      }
-      for (std::size_t m = 0; m < setup_.materials.size(); ++m)
-        if (std::isfinite(lightest[m])) {
-          ContactSide soil = material_side(setup_.materials[m]);
-          soil.spacing = setup_.soil_spacing;
-          soil.mass = lightest[m];
-          classes_.emplace_back(soil, setup_.body_side(s, i));
-        }
-    }
+    if (setup_.covers_soil(bodies[i]))
+      for (const ContactSide& soil : setup_.lightest_soil_sides(s)) classes_.emplace_back(soil, setup_.body_side(s, i));
     for (std::size_t j = i + 1; j < bodies.size(); ++j) {
       const bool both_blocks = !bodies[i].wall() && !bodies[j].wall();
       const bool one_wall = bodies[i].wall() != bodies[j].wall();
@@ -181,34 +167,15 @@ void ParticleContact::body_pair_forces(State& s) {
 }
 
 void ParticleContact::save(std::ostream& o) const {
-  std::vector<std::uint64_t> keys;
-  std::vector<Vec2> values;
-  for (const auto& [k, v] : shear_) {
-    keys.push_back(k);
-    values.push_back(v);
-  }
+  Springs all = shear_;
   for (const auto& c : candidates_)
-    if (c.shear.squaredNorm() > 0) {
-      keys.push_back(key(c.a, c.b));
-      values.push_back(c.shear);
-    }
-  binary::put(o, keys);
-  binary::put(o, values);
-  binary::put(o, max_overlap_);
-  binary::put(o, energy_);
+    if (c.shear.squaredNorm() > 0) all[key(c.a, c.b)] = c.shear;
+  save_springs(o, all, max_overlap_, energy_);
 }
 
 void ParticleContact::restore(std::istream& i) {
-  std::vector<std::uint64_t> keys;
-  std::vector<Vec2> values;
-  binary::get(i, keys);
-  binary::get(i, values);
-  binary::get(i, max_overlap_);
-  binary::get(i, energy_);
-  if (keys.size() != values.size()) throw std::runtime_error("checkpoint is corrupt (contact history)");
-  shear_.clear();
+  restore_springs(i, shear_, max_overlap_, energy_);
   candidates_.clear();  // rebuilt from shear_ with the restored neighbour list
-  for (std::size_t k = 0; k < keys.size(); ++k) shear_.emplace(keys[k], values[k]);
 }
 
 }  // namespace sph

@@ -1,7 +1,6 @@
 #include "contact/surface_contact.hpp"
 
 #include "core/error.hpp"
-#include "io/binary.hpp"
 #include "rigid/geometry.hpp"
 
 #include <algorithm>
@@ -38,21 +37,8 @@ void SurfaceContact::initialise(State& s) {
     radius_ = std::max(radius_, laws_.back().reach + cover_[b]);
   };
   for (std::size_t i = 0; i < bodies.size(); ++i) {
-    if (setup_.covers_soil(bodies[i])) {
-      // The lightest soil particle of each material bounds the step.
-      std::vector<double> lightest(setup_.materials.size(), std::numeric_limits<double>::infinity());
-      for (std::size_t a = 0; a < s.soil.size(); ++a) {
-        auto& m = lightest[static_cast<std::size_t>(s.soil.material[a])];
-        m = std::min(m, s.soil.m[a]);
-      }
-      for (std::size_t m = 0; m < setup_.materials.size(); ++m)
-        if (std::isfinite(lightest[m])) {
-          ContactSide soil = material_side(setup_.materials[m]);
-          soil.spacing = setup_.soil_spacing;
-          soil.mass = lightest[m];
-          add(soil, i);
-        }
-    }
+    if (setup_.covers_soil(bodies[i]))
+      for (const ContactSide& soil : setup_.lightest_soil_sides(s)) add(soil, i);
     for (std::size_t j = 0; j < bodies.size(); ++j)
       if (j != i && setup_.covers(bodies[i], bodies[j]) && pass_weight(bodies[i], i, bodies[j], j) > 0)
         add(setup_.body_side(s, i), j);
@@ -205,35 +191,16 @@ void SurfaceContact::forces(State& s) {
 }
 
 void SurfaceContact::save(std::ostream& o) const {
-  std::vector<std::uint64_t> keys;
-  std::vector<Vec2> values;
-  for (const auto& [k, v] : shear_) {
-    keys.push_back(k);
-    values.push_back(v);
-  }
+  Springs all = shear_;
   for (const auto& c : candidates_)
-    if (c.shear.squaredNorm() > 0) {
-      keys.push_back(key(c.particle, c.body));
-      values.push_back(c.shear);
-    }
-  binary::put(o, keys);
-  binary::put(o, values);
-  binary::put(o, max_overlap_);
-  binary::put(o, energy_);
+    if (c.shear.squaredNorm() > 0) all[key(c.particle, c.body)] = c.shear;
+  save_springs(o, all, max_overlap_, energy_);
 }
 
 void SurfaceContact::restore(std::istream& i) {
-  std::vector<std::uint64_t> keys;
-  std::vector<Vec2> values;
-  binary::get(i, keys);
-  binary::get(i, values);
-  binary::get(i, max_overlap_);
-  binary::get(i, energy_);
-  if (keys.size() != values.size()) throw std::runtime_error("checkpoint is corrupt (contact history)");
-  shear_.clear();
+  restore_springs(i, shear_, max_overlap_, energy_);
   candidates_.clear();
   built_ = false;  // rebuilt from shear_ with the restored neighbour list
-  for (std::size_t k = 0; k < keys.size(); ++k) shear_.emplace(keys[k], values[k]);
 }
 
 }  // namespace sph

@@ -51,12 +51,6 @@ Stop run(const std::string& model, const vv::BlockMaterial& m, double v0, double
   return s;
 }
 
-std::string fmt(double v, const char* f) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -96,7 +90,7 @@ int main(int argc, char** argv) {
     res.add({"max rotation" + tag, rot, 0.0, 1e-3, "rad", "requirement (a flat block on a flat base does not tip)",
              Check::at_most});
     res.add({"wall time, 12 runs" + tag, wall, NAN, 0, "s", "", Check::info});
-    rows.push_back({{"cells", {model, fmt(100 * err, "%.3f %%"), fmt(lift, "%.2e m"), fmt(rot, "%.2e rad"), fmt(wall, "%.1f s")}},
+    rows.push_back({{"cells", {model, vv::fmt(100 * err, "%.3f %%"), vv::fmt(lift, "%.2e m"), vv::fmt(rot, "%.2e rad"), vv::fmt(wall, "%.1f s")}},
                     {"passed", err <= 0.01 && lift <= 0.01 * H && rot <= 1e-3}});
   }
   csv.close();
