@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 #include "io/binary.hpp"
 #include "soil/linear_elastic.hpp"
+#include "soil/sph_neighbour.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -55,6 +56,19 @@ static Stress reflect(const Stress& s, const Vec2& n, bool free_slip) {
   return {m00 * r00 + m01 * r01, m10 * r01 + m11 * r11, m00 * r01 + m01 * r11, s.zz};
 }
 
+// The image's normal stress is the particle's extended by the weight of the soil between them,
+// which that soil carries only when it rests on the wall. A particle resting on the wall carries at
+// least the weight above its centre, rho g d (d: its distance to the wall), and the extension across
+// the layer is rho g 2d: at most twice the particle's own compression. A larger extension would be a
+// pressure the soil does not carry: a stress-free grain (cohesionless, lifted or separating) would
+// be pushed off the wall by its image alone and slide on that cushion without friction, since its
+// own stress (the only shear the image copies) is zero. So |extension| <= 2 max(0, -sigma_nn):
+// unchanged for any soil at rest on the wall, zero for a stress-free particle.
+double hydrostatic_extension(double extension, double sigma_nn) {
+  const double bound = 2.0 * std::max(0.0, -sigma_nn);
+  return std::clamp(extension, -bound, bound);
+}
+
 void MirrorWalls::build(State& st, bool positions) {
   auto& soil = st.soil;
   auto& gh = st.ghosts;
@@ -90,8 +104,11 @@ void MirrorWalls::build(State& st, bool positions) {
       const Image& w = walls_[static_cast<std::size_t>(k)];
       const Vec2 x_img = x - 2.0 * (x - w.point).dot(w.normal) * w.normal;
       s = reflect(s, w.normal, w.free_slip);
-      // Normal stress extended with the hydrostatic gradient: d sigma_nn / dn = -rho g.n.
-      const double dsnn = -soil.rho[a] * g_.dot(x_img - x);
+      // Normal stress extended with the hydrostatic gradient: d sigma_nn / dn = -rho g.n; bounded by
+      // twice the particle's own normal compression (hydrostatic_extension).
+      const double snn = s.xx * w.normal.x() * w.normal.x() + s.yy * w.normal.y() * w.normal.y() +
+                         2.0 * s.xy * w.normal.x() * w.normal.y();
+      const double dsnn = hydrostatic_extension(-soil.rho[a] * g_.dot(x_img - x), snn);
       s.xx += dsnn * w.normal.x() * w.normal.x();
       s.yy += dsnn * w.normal.y() * w.normal.y();
       s.xy += dsnn * w.normal.x() * w.normal.y();
@@ -131,26 +148,60 @@ void MirrorWalls::restore(std::istream& i) {
 }
 void MirrorWalls::prepare(State& s) { build(s, s.rebuild_neighbours); }
 
+// The wall's tangential resistance on particle a from wall k: what its images across k give through
+// the stress term of eq. 2 (the soil's own shear, which the image copies), and the normal reaction
+// they and the no-penetration push give. Both per unit mass.
+MirrorWalls::Reaction MirrorWalls::image_reaction(const State& st, std::size_t a, std::size_t k) const {
+  const std::size_t g0 = st.ghost_offset();
+  const auto& soil = st.soil;
+  const double ia = 1.0 / (soil.rho[a] * soil.rho[a]);
+  const Stress& sa = soil.s[a];
+  Vec2 f = Vec2::Zero();
+  for_each_sph_pair(st, current_pairs(st), a, [&](const SphNeighbour& nb, const Vec2& xab, double dwr, std::uint32_t b) {
+    if (b < g0) return;
+    const auto& c = chain_[b - g0];
+    if (c.size() != 1 || static_cast<std::size_t>(c[0]) != k) return;
+    const double ib = 1.0 / (nb.rho * nb.rho);
+    const double txx = sa.xx * ia + nb.s->xx * ib, tyy = sa.yy * ia + nb.s->yy * ib, txy = sa.xy * ia + nb.s->xy * ib;
+    const Vec2 grad = dwr * xab;
+    f += nb.m * Vec2(txx * grad.x() + txy * grad.y(), txy * grad.x() + tyy * grad.y());
+  });
+  return {f.dot(walls_[k].normal), f - f.dot(walls_[k].normal) * walls_[k].normal};
+}
+
 void MirrorWalls::forces(State& st) {
   const std::size_t n = st.soil.size();
+  const double reach = st.kernel->support();
   std::size_t crossed = n;  // the lowest index of a particle behind a wall (deterministic report)
 #pragma omp parallel for schedule(static) reduction(min : crossed) if(n >= kMinParallel)
   for (std::size_t a = 0; a < n; ++a)
     for (std::size_t k = 0; k < walls_.size(); ++k) {
       const double d = (st.soil.x[a] - walls_[k].point).dot(walls_[k].normal);
-      if (d >= r0_) continue;
+      if (d >= reach) continue;
       if (d < 0.0) {
         crossed = std::min(crossed, a);
         continue;
       }
       const Vec2& nw = walls_[k].normal;
-      const double q = (r0_ - d) / r0_, an = stiffness_ * q * q;
-      st.soil.a[a] += an * nw;
+      double an = 0;
+      if (d < r0_) {
+        const double q = (r0_ - d) / r0_;
+        an = stiffness_ * q * q;
+        st.soil.a[a] += an * nw;
+      }
+      const double mu = friction_[static_cast<std::size_t>(st.soil.material[a])];
+      if (walls_[k].free_slip || mu <= 0.0) continue;
       const Vec2 vt = st.soil.v[a] - st.soil.v[a].dot(nw) * nw;
-      const double speed = vt.norm(), mu = friction_[static_cast<std::size_t>(st.soil.material[a])];
-      // Capped at |v_t|/dt: friction stops the sliding within a step but never reverses it.
-      if (!walls_[k].free_slip && speed > 0.0 && mu > 0.0)
-        st.soil.a[a] -= std::min(mu * an, speed / st.dt) / speed * vt;
+      const double speed = vt.norm();
+      if (speed <= 0.0) continue;
+      // Coulomb on the whole normal reaction of the wall (images and push), less the resistance the
+      // images' shear already gives; capped so that the wall's total stops the sliding within the
+      // step but never reverses it.
+      const Reaction r = image_reaction(st, a, k);
+      const Vec2 dir = vt / speed;
+      const double given = -r.tangential.dot(dir);
+      const double want = std::min(mu * (std::max(0.0, r.normal) + an), speed / st.dt);
+      if (want > given) st.soil.a[a] -= (want - std::max(0.0, given)) * dir;
     }
   if (crossed == n) return;
   for (std::size_t k = 0; k < walls_.size(); ++k)

@@ -8,21 +8,33 @@
 //               transmitted (displacement odd, its gradient even).
 // In both, the normal stress is extended linearly with the hydrostatic gradient,
 // sigma_g,nn = sigma_nn - rho g.(x_g - x) (after Adami et al. 2012, for a solid), so a soil at rest
-// under gravity is in equilibrium right up to the wall instead of sagging by ~h.
+// under gravity is in equilibrium right up to the wall instead of sagging by ~h. The extension is
+// bounded by twice the particle's own normal compression (hydrostatic_extension): soil resting on
+// the wall never needs more, and a stress-free grain must not be held up by its image's pressure.
 //
 // Mirror images alone cannot stop a stress-free particle thrown at a wall (cohesionless soil at a
 // toe): the kernel gradient vanishes as a particle meets its own image. So a particle closer than
 // r0 = dx/2 (where the lattice puts the first row) also feels a no-penetration acceleration
 //   a_n = (c_p^2 / dx) ((r0 - d) / r0)^2,
 // zero at rest on the wall, c_p^2/dx at contact; its stiffness 4 c_p^2/dx^2 keeps omega dt < 2 for
-// any cfl <= 1 (dt = cfl h / c_p, h <= 1.5 dx). On a fixed wall the push carries Coulomb friction
-// |a_t| <= tan(phi) a_n against the sliding velocity (phi: the soil's friction angle, 0 for elastic
-// soil), so a detached grain stops on a rough base instead of sliding off for ever; on a free-slip
-// wall it is frictionless. A particle found behind a wall still stops the run.
+// any cfl <= 1 (dt = cfl h / c_p, h <= 1.5 dx). A fixed wall is fully rough: its tangential
+// resistance against sliding reaches the Coulomb limit tan(phi) N of the soil's own friction angle
+// on the wall's whole normal reaction N (the images' stress term and the push, per unit mass). The
+// images' stress term alone transmits only the particle's own shear stress, which the yield surface
+// bounds by the particle's pressure, not by the wall's normal stress: a lone grain on a fixed base
+// slid with an apparent friction of 0.2 instead of tan(19.8 deg) = 0.36 (solver/tests/
+// fixed_base_test.cpp), since the push carried only ~1 % of its weight. So the wall adds what the
+// images' shear leaves short of tan(phi) N, capped so that it stops the sliding within a step and
+// never reverses it (phi = 0 for elastic soil). A free-slip wall is frictionless. A particle found
+// behind a wall still stops the run.
 #include "run/effect.hpp"
 #include "scene/scene.hpp"
 
 namespace sph {
+
+// The hydrostatic extension of an image's normal stress, bounded by twice the particle's own normal
+// compression sigma_nn (tension positive), so that a stress-free particle gets no push from its image.
+double hydrostatic_extension(double extension, double sigma_nn);
 
 class MirrorWalls : public Effect {
  public:
@@ -38,6 +50,8 @@ class MirrorWalls : public Effect {
  private:
   struct Image { Vec2 point, normal; bool free_slip; };
   Vec2 mirror_velocity(const Image& w, const Vec2& v) const;
+  struct Reaction { double normal; Vec2 tangential; };  // per unit mass, normal along the wall normal
+  Reaction image_reaction(const State& s, std::size_t a, std::size_t wall) const;
   void build(State& s, bool positions);
   std::vector<Image> walls_;
   std::vector<std::string> names_;
