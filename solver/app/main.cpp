@@ -70,8 +70,12 @@ int run(int argc, char** argv) {
                 summary["final_time_s"].get<double>(), summary["steps"].get<std::size_t>(), out.c_str());
     return 130;
   }
-  std::printf("completed: t = %.6g s in %zu steps, %.2f s wall\n", summary["final_time_s"].get<double>(),
-              summary["steps"].get<std::size_t>(), summary["wall_time_s"].get<double>());
+  std::printf("completed: t = %.6g s in %zu steps, %.2f s wall%s\n", summary["final_time_s"].get<double>(),
+              summary["steps"].get<std::size_t>(), summary["wall_time_s"].get<double>(),
+              summary.contains("stop_at_rest") && summary["stop_at_rest"]["reached"].get<bool>() ? " (at rest)" : "");
+  if (summary.contains("removed_particles"))
+    std::printf("soil particles removed after leaving the domain: %zu\n",
+                summary["removed_particles"]["count"].get<std::size_t>());
   std::printf("time per effect (s):\n");
   for (const auto& [k, v] : summary["effect_seconds"].items()) std::printf("  %-40s %10.3f\n", k.c_str(), v.get<double>());
   std::printf("output: %s/summary.json\n", out.c_str());

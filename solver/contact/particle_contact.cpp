@@ -91,6 +91,20 @@ ContactParameters ParticleContact::parameters(int ma, int mb) const {
   return p;
 }
 
+// Soil-block springs are keyed (soil index, soil count + boundary index): both parts move when soil
+// particles are removed; the springs of a removed particle go with it. Block pairs are keyed by
+// boundary indices alone.
+void ParticleContact::soil_removed(State& s, const std::vector<std::size_t>& new_index, std::size_t old_count) {
+  if (kind_ != Kind::soil_block) return;
+  std::unordered_map<std::uint64_t, Vec2> next;
+  for (const auto& [k, v] : shear_) {
+    const auto a = static_cast<std::size_t>(k >> 32), b = static_cast<std::size_t>(k & 0xffffffffu);
+    if (a >= old_count || b < old_count || new_index[a] == kRemoved) continue;
+    next.emplace(key(new_index[a], s.soil.size() + (b - old_count)), v);
+  }
+  shear_.swap(next);
+}
+
 void ParticleContact::initialise(State& s) {
   if (s.rigid.bodies.empty())
     throw InputError("effect '" + name() + "' found no bodies: list 'rigid_bodies' before it in effects");

@@ -35,6 +35,7 @@ class ParticleContact : public Effect {
   ParticleContact(const Scene& scene, Kind kind);
   std::string name() const override;
   void initialise(State& s) override;
+  void soil_removed(State& s, const std::vector<std::size_t>& new_index, std::size_t old_count) override;
   void forces(State& s) override;
   double interaction_radius(const State& s) const override;
   double stable_dt(const State& s) const override;

@@ -9,6 +9,7 @@
 #include <iosfwd>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace sph {
 
@@ -38,6 +39,11 @@ class Effect {
   virtual double potential_energy(const State&) const { return 0.0; }
   // True for effects that feed energy in (a manufactured body force): the energy guard is off then.
   virtual bool adds_energy() const { return false; }
+
+  // Soil particles were removed (run.remove_escaped): new_index[a] is particle a's index now, or
+  // kRemoved; old_count the count before. Effects that keep per-particle indices remap them here.
+  static constexpr std::size_t kRemoved = static_cast<std::size_t>(-1);
+  virtual void soil_removed(State&, const std::vector<std::size_t>& /*new_index*/, std::size_t /*old_count*/) {}
 
   // Internal state that is not in State (e.g. contact history), for checkpoint and resume.
   virtual void save(std::ostream&) const {}

@@ -1,5 +1,6 @@
 #include "run/progress.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <unistd.h>
 
@@ -16,6 +17,12 @@ void Progress::update(double t, std::size_t steps) {
   if (!printed_) steps0_ = steps;
   last_ = now;
   const double wall = std::chrono::duration<double>(now - start_).count();
+  if (!std::isfinite(t1_)) {  // run.stop_at_rest without an end time: no fraction to show
+    std::fprintf(stderr, "\r  t = %.4g s (until at rest)  %zu steps  %.0f steps/s   ", t, steps,
+                 static_cast<double>(steps) / wall);
+    printed_ = true;
+    return;
+  }
   const double done = (t - t0_) / (t1_ - t0_);
   const double left = done > 0 ? wall * (1 - done) / done : 0;
   std::fprintf(stderr, "\r  t = %.4g / %.4g s (%4.1f %%)  %zu steps  %.0f steps/s  %.0f s left   ", t, t1_,

@@ -202,6 +202,7 @@ void Simulation::step() {
   }
   state_.t += dt;
   ++state_.step;
+  if (scene_.remove_escaped) remove_escaped();
   compute_forces();
   kick(0.5 * dt);
   if (scene_.fixed_dt <= 0) state_.dt = stable_dt();
@@ -283,7 +284,8 @@ void Simulation::check_guards() const {
     std::ostringstream o;
     o << "guard 'left the domain': soil particle " << soil.id[bad] << " is at (" << x.x() << ", " << x.y()
       << ") m at t = " << state_.t << " s, outside [domain] min/max; likely cause: an instability "
-         "(lower time.cfl) or a domain too small for the run-out (enlarge domain.max/min)";
+         "(lower time.cfl), a domain too small for the run-out (enlarge domain.max/min), or a stray grain "
+         "(run.remove_escaped = true removes and counts those)";
     throw RunAborted(o.str());
   }
   if (state_.dt < 1e-4 * dt0_) {
@@ -299,6 +301,53 @@ void Simulation::check_guards() const {
         << " s; likely cause: contact stiffness too high for the time step (lower time.cfl)";
       throw RunAborted(o.str());
     }
+}
+
+// run.remove_escaped: soil particles outside the domain (finite ones: a NaN is an instability and
+// stays for its guard) are taken out before the forces of the new positions, so the neighbour list,
+// the images and every effect see the remaining particles only. The energy guard's reference moves
+// by the energy the removed particles carried (a particle that fell out of the bottom had gravity
+// energy below the datum: removing it must not read as energy growth).
+void Simulation::remove_escaped() {
+  auto& soil = state_.soil;
+  const Vec2 lo = scene_.domain_min, hi = scene_.domain_max;
+  auto out = [&](std::size_t a) {
+    const Vec2& x = soil.x[a];
+    return x.allFinite() && (x.x() < lo.x() || x.y() < lo.y() || x.x() > hi.x() || x.y() > hi.y());
+  };
+  std::size_t n_out = 0;
+  for (std::size_t a = 0; a < soil.size(); ++a) n_out += out(a) ? 1 : 0;
+  if (n_out == 0) return;
+  const double before = total_energy();
+  double gravity_before = 0;
+  for (const auto& e : effects_)
+    if (e->name() == "gravity") gravity_before = e->potential_energy(state_);
+  const std::size_t old_count = soil.size();
+  std::vector<std::size_t> new_index(old_count, Effect::kRemoved);
+  std::size_t k = 0;
+  for (std::size_t a = 0; a < old_count; ++a) {
+    if (out(a)) {
+      if (removed_ids_.size() < kRemovedIdsListed) removed_ids_.push_back(soil.id[a]);
+      ++removed_;
+      continue;
+    }
+    new_index[a] = k;
+    if (k != a) {
+      soil.x[k] = soil.x[a]; soil.v[k] = soil.v[a]; soil.a[k] = soil.a[a]; soil.x0[k] = soil.x0[a];
+      soil.m[k] = soil.m[a]; soil.rho[k] = soil.rho[a]; soil.drho[k] = soil.drho[a]; soil.s[k] = soil.s[a];
+      soil.d[k] = soil.d[a]; soil.plastic_strain[k] = soil.plastic_strain[a]; soil.id[k] = soil.id[a];
+      soil.material[k] = soil.material[a];
+    }
+    ++k;
+  }
+  soil.resize(k);
+  for (auto& e : effects_) e->soil_removed(state_, new_index, old_count);
+  if (!std::isnan(energy0_)) {
+    energy0_ += total_energy() - before;
+    for (const auto& e : effects_)
+      if (e->name() == "gravity") gravity0_ += e->potential_energy(state_) - gravity_before;
+  }
+  // The size changed, so compute_forces rebuilds the neighbour list and the images (VerletSkin::stale).
 }
 
 double Simulation::kinetic_energy() const {
@@ -337,6 +386,13 @@ nlohmann::json Simulation::summary(const std::string& status, const std::string&
   j["energies_J_per_m"] = energies();
   j["particles"] = {{"soil", state_.soil.size()}, {"boundary", state_.rigid.particles.size()},
                     {"ghosts", state_.ghosts.size()}, {"bodies", state_.rigid.bodies.size()}};
+  if (scene_.stop_at_rest)
+    j["stop_at_rest"] = {{"reached", at_rest_}, {"kinetic_energy_peak_J_per_m", ke_peak_},
+                         {"rest_fraction", scene_.rest_fraction}, {"rest_after_s", scene_.rest_after}};
+  if (scene_.remove_escaped)
+    j["removed_particles"] = {{"count", removed_}, {"ids", removed_ids_},
+                              {"note", "soil particles that left [domain] and were removed (run.remove_escaped); ids: the first " +
+                                           std::to_string(kRemovedIdsListed)}};
   const double psteps = static_cast<double>(state_.step) *
                         static_cast<double>(state_.soil.size() + state_.rigid.particles.size());
   j["particle_steps_per_s"] = wall_ > 0 ? psteps / wall_ : 0.0;
@@ -386,6 +442,15 @@ nlohmann::json Simulation::run(const RunOptions& opt) {
       }
       progress.update(state_.t, state_.step);
       if (opt.stop_when && opt.stop_when(*this)) break;
+      if (scene_.stop_at_rest) {
+        // run.stop_at_rest: the kinetic energy after rest_after below rest_fraction of its peak.
+        const double ke = kinetic_energy();
+        ke_peak_ = std::max(ke_peak_, ke);
+        if (state_.t >= scene_.rest_after && ke_peak_ > 0 && ke < scene_.rest_fraction * ke_peak_) {
+          at_rest_ = true;
+          break;
+        }
+      }
       if (opt.handle_signals && g_stop) {
         wall_ = clock();
         progress.finish();
@@ -416,7 +481,7 @@ nlohmann::json Simulation::run(const RunOptions& opt) {
 
 namespace sph {
 
-static constexpr char kMagic[8] = {'S', 'P', 'H', 'C', 'K', 'P', 'T', '2'};  // 2: with the neighbour list
+static constexpr char kMagic[8] = {'S', 'P', 'H', 'C', 'K', 'P', 'T', '3'};  // 3: with the rest and removal state
 
 static std::uint64_t scene_fingerprint(const Scene& s) {
   std::ostringstream o;
@@ -441,6 +506,7 @@ void Simulation::save_checkpoint(const std::string& path) const {
     const auto& p = state_.rigid.particles;
     put(o, p.x); put(o, p.v); put(o, p.f);
     put(o, dt0_); put(o, energy0_); put(o, energy_scale_); put(o, gravity_scale_); put(o, gravity0_); put(o, next_frame_);
+    put(o, ke_peak_); put(o, removed_); put(o, removed_ids_);
     std::vector<double> ft;
     std::vector<int> fk;
     for (const auto& [t, k] : frames_) { ft.push_back(t); fk.push_back(k); }
@@ -483,6 +549,7 @@ void Simulation::restore_checkpoint(const std::string& path) {
     auto& p = state_.rigid.particles;
     get(in, p.x); get(in, p.v); get(in, p.f);
     get(in, dt0_); get(in, energy0_); get(in, energy_scale_); get(in, gravity_scale_); get(in, gravity0_); get(in, next_frame_);
+    get(in, ke_peak_); get(in, removed_); get(in, removed_ids_);
     std::vector<double> ft;
     std::vector<int> fk;
     get(in, ft); get(in, fk);

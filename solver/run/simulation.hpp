@@ -90,6 +90,12 @@ class Simulation {
   int last_substeps_ = 1;
   double next_frame_ = 0;
   std::vector<std::pair<double, int>> frames_;  // restored output bookkeeping
+  void remove_escaped();
+  double ke_peak_ = 0;        // run.stop_at_rest: the largest kinetic energy so far
+  bool at_rest_ = false;
+  std::size_t removed_ = 0;   // run.remove_escaped: soil particles removed so far
+  std::vector<int> removed_ids_;
+  static constexpr std::size_t kRemovedIdsListed = 100;  // the summary lists the first ids, counts all
 };
 
 }  // namespace sph

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -140,12 +141,35 @@ Scene parse_scene(std::shared_ptr<toml::table> root, const std::string& file) {
     domain.fail("max", "must exceed domain.min in x and y");
   domain.finish();
 
-  if (!top.has("time")) throw InputError(file + ": missing required table [time] (key end in s)");
-  Keys time = *top.table("time");
-  s.end_time = time.number("end", "s", Range::positive());
-  s.cfl = time.number("cfl", "-", {0.0, 2.0, true, false}, 0.2);  // stable limit measured by stability_cfl_sweep
-  s.fixed_dt = time.number("dt", "s", Range::positive(), 0.0);
-  time.finish();
+  if (auto r = top.table("run")) {
+    s.threads = r->integer("threads", {0, 1024}, 0);
+    s.neighbour_skin = r->number("neighbour_skin", "-", {0.0, 1.0}, 0.1);
+    s.stop_at_rest = r->boolean("stop_at_rest", false);
+    if (s.stop_at_rest) {
+      // (0, 1): a fraction of the peak; 1e-4 leaves velocities of 1 % of the peak's (KE ~ v^2).
+      s.rest_fraction = r->number("rest_fraction", "-", {0.0, 1.0, true, true}, 1e-4);
+      s.rest_after = r->number("rest_after", "s", Range::non_negative(), 0.0);
+    } else {
+      for (const char* k : {"rest_fraction", "rest_after"})
+        if (r->has(k)) r->fail(k, "is read only with run.stop_at_rest = true");
+    }
+    s.remove_escaped = r->boolean("remove_escaped", false);
+    r->finish();
+  }
+
+  // With stop_at_rest the end time is only a cap: unlimited unless given, and [time] may be left out.
+  if (!top.has("time")) {
+    if (!s.stop_at_rest)
+      throw InputError(file + ": missing required table [time] (key end in s; optional with run.stop_at_rest = true)");
+    s.end_time = std::numeric_limits<double>::infinity();
+  } else {
+    Keys time = *top.table("time");
+    s.end_time = s.stop_at_rest && !time.has("end") ? std::numeric_limits<double>::infinity()
+                                                    : time.number("end", "s", Range::positive());
+    s.cfl = time.number("cfl", "-", {0.0, 2.0, true, false}, 0.2);  // stable limit measured by stability_cfl_sweep
+    s.fixed_dt = time.number("dt", "s", Range::positive(), 0.0);
+    time.finish();
+  }
 
   if (auto out = top.table("output")) {
     s.output_every = out->number("every", "s", Range::non_negative(), 0.0);
@@ -156,12 +180,6 @@ Scene parse_scene(std::shared_ptr<toml::table> root, const std::string& file) {
     s.h_over_dx = k->number("h_over_dx", "-", {1.2, 1.5}, 1.3);  // 1.2-1.5: see data/scenes/README.md
     k->finish();
   }
-  if (auto r = top.table("run")) {
-    s.threads = r->integer("threads", {0, 1024}, 0);
-    s.neighbour_skin = r->number("neighbour_skin", "-", {0.0, 1.0}, 0.1);
-    r->finish();
-  }
-
   for (auto& mk : top.tables("materials")) {
     s.materials.push_back(parse_material(mk));
     if (std::count_if(s.materials.begin(), s.materials.end(),

@@ -30,6 +30,7 @@ class SoilContinuum : public Effect {
   SoilContinuum(const Scene& scene, std::string name, std::vector<std::unique_ptr<SoilLaw>> laws);
   std::string name() const override { return name_; }
   void initialise(State& s) override;
+  void soil_removed(State& s, const std::vector<std::size_t>&, std::size_t) override { initialise(s); }
   void advance(State& s, double dt) override;
   void forces(State& s) override;
   double interaction_radius(const State& s) const override { return s.kernel->support(); }

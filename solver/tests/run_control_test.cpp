@@ -1,0 +1,155 @@
+// Scene keys of [run] that spare a new user guesses: stop_at_rest (the run ends once the kinetic
+// energy has fallen below a fraction of its peak, so no end time is needed) and remove_escaped (a
+// stray grain that leaves the domain is removed and counted instead of stopping the run); and the
+// effects table of data/scenes/README.md lists every effect the solver knows.
+#include "input_error.hpp"
+#include "run/effect_registry.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace sph {
+namespace {
+
+// A 10 x 5 block of cohesionless soil (2 mm) on a fixed base, thrown along it at 0.5 m/s.
+std::string scene(const std::string& time, const std::string& run, const std::string& domain_max = "[1.0, 0.2]") {
+  return R"(
+effects = ["gravity", "soil.drucker_prager", "boundary.walls", "stabilisation.artificial_viscosity"]
+[domain]
+min = [-0.05, -0.05]
+max = )" + domain_max + "\n" + time + "\n" + run + R"(
+[[materials]]
+name = "rods"
+density = 2650.0
+young_modulus = 0.84e6
+poisson_ratio = 0.3
+friction_angle = 19.8
+[[soil]]
+material = "rods"
+spacing = 0.002
+rectangle = { min = [0.0, 0.0], max = [0.02, 0.01] }
+[[walls]]
+point = [0.0, 0.0]
+normal = [0.0, 1.0]
+type = "fixed"
+[artificial_viscosity]
+alpha = 0.5
+beta = 0.5
+)";
+}
+
+void throw_along(Simulation& sim, double vx) {
+  for (auto& v : sim.state().soil.v) v = Vec2(vx, 0.0);
+}
+
+RunOptions quiet() {
+  RunOptions o;
+  o.progress = false;
+  return o;
+}
+
+// Without [time] and with stop_at_rest the run ends at rest: the block stops within its Coulomb time
+// (v0 / (g tan phi) = 0.14 s), so 1e-4 of the peak kinetic energy is reached well before 1 s.
+TEST(RunControl, StopAtRestNeedsNoEndTime) {
+  Simulation sim(parse_scene(scene("", "[run]\nstop_at_rest = true\nrest_after = 0.05"), "rest.toml"));
+  EXPECT_TRUE(std::isinf(sim.scene().end_time));
+  throw_along(sim, 0.5);
+  const auto j = sim.run(quiet());
+  EXPECT_EQ(j["status"], "completed");
+  ASSERT_TRUE(j.contains("stop_at_rest"));
+  EXPECT_TRUE(j["stop_at_rest"]["reached"].get<bool>());
+  const double t = j["final_time_s"];
+  EXPECT_GT(t, 0.05);  // not before rest_after
+  EXPECT_LT(t, 1.0);
+  EXPECT_LT(sim.kinetic_energy(), 1e-4 * j["stop_at_rest"]["kinetic_energy_peak_J_per_m"].get<double>());
+}
+
+// With an end time that comes first, the end time is a cap and rest is not reached.
+TEST(RunControl, EndTimeCapsStopAtRest) {
+  Simulation sim(parse_scene(scene("[time]\nend = 0.02", "[run]\nstop_at_rest = true"), "rest.toml"));
+  throw_along(sim, 0.5);
+  const auto j = sim.run(quiet());
+  EXPECT_FALSE(j["stop_at_rest"]["reached"].get<bool>());
+  EXPECT_NEAR(j["final_time_s"].get<double>(), 0.02, 1e-3);
+}
+
+TEST(RunControl, BadRunKeys) {
+  expect_input_error(scene("", ""), "missing required table [time]");
+  expect_input_error(scene("[time]\ncfl = 0.2", ""), "missing required key 'end'");
+  expect_input_error(scene("", "[run]\nstop_at_rest = true\nrest_fraction = 0.0"), "'run.rest_fraction'");
+  expect_input_error(scene("", "[run]\nstop_at_rest = true\nrest_fraction = 1.5"), "'run.rest_fraction'");
+  expect_input_error(scene("", "[run]\nstop_at_rest = true\nrest_after = -1.0"), "'run.rest_after'");
+  expect_input_error(scene("[time]\nend = 1.0", "[run]\nrest_fraction = 0.01"), "only with run.stop_at_rest");
+  expect_input_error(scene("[time]\nend = 1.0", "[run]\nremove_escaped = 1"), "'run.remove_escaped'");
+  expect_input_error(scene("[time]\nend = 1.0", "[run]\nstop_at_rest = \"yes\""), "'run.stop_at_rest'");
+}
+
+// One grain of the block thrown upwards out of the domain (max y = 0.03 m).
+void throw_one_out(Simulation& sim) {
+  auto& soil = sim.state().soil;
+  std::size_t top = 0;
+  for (std::size_t a = 0; a < soil.size(); ++a)
+    if (soil.x[a].y() > soil.x[top].y() || (soil.x[a].y() == soil.x[top].y() && soil.x[a].x() > soil.x[top].x())) top = a;
+  soil.v[top] = Vec2(0.0, 3.0);  // 3 m/s: would rise 0.46 m; leaves y = 0.03 m within ~10 ms
+}
+
+TEST(RunControl, EscapedGrainStopsTheRunByDefault) {
+  Simulation sim(parse_scene(scene("[time]\nend = 0.05", "", "[1.0, 0.03]"), "escape.toml"));
+  throw_one_out(sim);
+  try {
+    sim.run(quiet());
+    FAIL() << "no guard stop";
+  } catch (const RunAborted& e) {
+    EXPECT_NE(std::string(e.what()).find("left the domain"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("run.remove_escaped"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RunControl, EscapedGrainIsRemovedAndCounted) {
+  Simulation sim(parse_scene(scene("[time]\nend = 0.05", "[run]\nremove_escaped = true", "[1.0, 0.03]"), "escape.toml"));
+  const std::size_t n0 = sim.state().soil.size();
+  throw_one_out(sim);
+  const int id = [&] {
+    const auto& soil = sim.state().soil;
+    for (std::size_t a = 0; a < soil.size(); ++a)
+      if (soil.v[a].y() > 1.0) return soil.id[a];
+    return -1;
+  }();
+  const auto j = sim.run(quiet());
+  EXPECT_EQ(j["status"], "completed");
+  EXPECT_EQ(sim.state().soil.size(), n0 - 1);
+  ASSERT_TRUE(j.contains("removed_particles"));
+  EXPECT_EQ(j["removed_particles"]["count"].get<std::size_t>(), 1u);
+  EXPECT_EQ(j["removed_particles"]["ids"].size(), 1u);
+  EXPECT_EQ(j["removed_particles"]["ids"][0].get<int>(), id);
+  EXPECT_EQ(j["particles"]["soil"].get<std::size_t>(), n0 - 1);
+  // The rest of the block is intact and in the domain: every array has the new size.
+  const auto& soil = sim.state().soil;
+  EXPECT_EQ(soil.s.size(), n0 - 1);
+  EXPECT_EQ(soil.plastic_strain.size(), n0 - 1);
+  for (std::size_t a = 0; a < soil.size(); ++a) {
+    EXPECT_NE(soil.id[a], id);
+    EXPECT_TRUE(soil.x[a].allFinite());
+    EXPECT_LE(soil.x[a].y(), 0.03);
+  }
+}
+
+// Every effect of the registry (what `sph effects` lists) has a row in the effects table.
+TEST(RunControl, EveryEffectIsDocumented) {
+  std::ifstream in(std::string(SPH_SOURCE_DIR) + "/data/scenes/README.md");
+  ASSERT_TRUE(in.good());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string doc = ss.str();
+  const auto a = doc.find("## Effects"), b = doc.find("\n## ", a + 1);
+  ASSERT_NE(a, std::string::npos);
+  const std::string table = doc.substr(a, b - a);
+  for (const auto& [name, entry] : effect_registry())
+    EXPECT_NE(table.find("| `" + name + "` |"), std::string::npos) << name << " is not in the effects table of data/scenes/README.md";
+}
+
+}  // namespace
+}  // namespace sph
