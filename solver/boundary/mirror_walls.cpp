@@ -32,13 +32,26 @@ MirrorWalls::MirrorWalls(const Scene& scene) {
 
 void MirrorWalls::initialise(State& st) {
   for (std::size_t k = 0; k < walls_.size(); ++k)
-    for (std::size_t a = 0; a < st.soil.size(); ++a)
-      if ((st.soil.x[a] - walls_[k].point).dot(walls_[k].normal) < 0.0) {
+    for (std::size_t a = 0; a < st.soil.size(); ++a) {
+      const double d = (st.soil.x[a] - walls_[k].point).dot(walls_[k].normal);
+      if (d < 0.0) {
         std::ostringstream o;
         o << file_ << ": wall '" << names_[k] << "': soil particle at (" << st.soil.x[a].x() << ", " << st.soil.x[a].y()
           << ") m lies behind it; walls.point must bound the soil and walls.normal point into it";
         throw InputError(o.str());
       }
+      // A particle on the wall line coincides with its own image: no SPH gradient between them and the
+      // full no-penetration push, which throws it off (a lattice anchored so that a row of cell centres
+      // falls on the wall). 1 % of dx: far below the dx/2 of a well-placed first row, far above round-off.
+      if (d < 0.01 * 2.0 * r0_) {
+        std::ostringstream o;
+        o << file_ << ": wall '" << names_[k] << "': soil particle at (" << st.soil.x[a].x() << ", " << st.soil.x[a].y()
+          << ") m lies on the wall (distance " << d << " m, must be >= 1 % of the spacing); particles sit at the "
+          << "cell centres of a lattice anchored at domain.min: make the wall's distance from domain.min a whole "
+          << "number of soil spacings (then the first row is dx/2 off it)";
+        throw InputError(o.str());
+      }
+    }
 }
 
 Vec2 MirrorWalls::mirror_velocity(const Image& w, const Vec2& v) const {

@@ -7,6 +7,7 @@
 // A grain or a thin layer of weight m g on the base therefore decelerates at least at
 // tan(phi) g and stops within s_c = v0^2 / (2 g tan phi), in t_c = v0 / (g tan phi).
 #include "boundary/mirror_walls.hpp"
+#include "core/error.hpp"
 #include "run/simulation.hpp"
 
 #include <gtest/gtest.h>
@@ -205,6 +206,26 @@ TEST(FixedBase, HydrostaticExtensionBound) {
   EXPECT_EQ(hydrostatic_extension(-50.0, -1000.0), -50.0);  // resting soil: unchanged
   EXPECT_EQ(hydrostatic_extension(-50.0, -20.0), -40.0);  // at most twice the own compression
   EXPECT_EQ(hydrostatic_extension(30.0, -10.0), 20.0);
+}
+
+// A lattice anchored so that a row of cell centres falls on the wall (domain.min 0.05 m = 12.5 x
+// 4 mm from it) is refused with a message that says how to place it, instead of blowing up.
+TEST(FixedBase, ParticleOnTheWallIsRefused) {
+  std::string text = scene(1, 1);
+  const auto p = text.find("spacing = ");
+  ASSERT_NE(p, std::string::npos);
+  text.replace(p, text.find('\n', p) - p, "spacing = 0.004");
+  const auto r = text.find("rectangle = ");
+  text.replace(r, text.find('\n', r) - r, "rectangle = { min = [0.0, 0.0], max = [0.02, 0.02] }");
+  try {
+    Simulation sim(parse_scene(text, "on_wall.toml"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("on_wall.toml: wall 'base'"), std::string::npos) << m;
+    EXPECT_NE(m.find("lies on the wall"), std::string::npos) << m;
+    EXPECT_NE(m.find("domain.min"), std::string::npos) << m;
+  }
 }
 
 }  // namespace
