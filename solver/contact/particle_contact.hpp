@@ -32,6 +32,7 @@ class ParticleContact : public Effect {
   ParticleContact(const Scene& scene, Kind kind);
   std::string name() const override { return setup_.name(); }
   void initialise(State& s) override;
+  void soil_removed(State& s, const std::vector<std::size_t>& new_index, std::size_t old_count) override;
   void forces(State& s) override;
   double interaction_radius(const State& s) const override;
   double stable_dt(const State& s) const override;

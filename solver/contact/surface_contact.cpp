@@ -45,6 +45,22 @@ void SurfaceContact::initialise(State& s) {
   }
 }
 
+// Soil-block springs are keyed (soil index, body): the soil index moves when particles are
+// removed, and a removed particle's springs go with it. The candidates are rebuilt.
+void SurfaceContact::soil_removed(State&, const std::vector<std::size_t>& new_index, std::size_t) {
+  if (setup_.kind != ContactKind::soil_block) return;
+  Springs all = shear_, next;
+  for (const auto& c : candidates_)
+    if (c.shear.squaredNorm() > 0) all[key(c.particle, c.body)] = c.shear;
+  for (const auto& [k, v] : all) {
+    const auto a = static_cast<std::size_t>(k >> 32);
+    if (new_index[a] != kRemoved) next.emplace(key(new_index[a], k & 0xffffffffu), v);
+  }
+  shear_.swap(next);
+  candidates_.clear();
+  built_ = false;
+}
+
 double SurfaceContact::interaction_radius(const State&) const { return radius_; }
 
 double SurfaceContact::stable_dt(const State&) const {

@@ -34,6 +34,7 @@ class SurfaceContact : public Effect {
   SurfaceContact(const Scene& scene, ContactKind kind);
   std::string name() const override { return setup_.name(); }
   void initialise(State& s) override;
+  void soil_removed(State& s, const std::vector<std::size_t>& new_index, std::size_t old_count) override;
   void forces(State& s) override;
   double interaction_radius(const State& s) const override;
   double stable_dt(const State& s) const override;
