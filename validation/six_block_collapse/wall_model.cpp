@@ -43,7 +43,8 @@ void set_courses(toml::table& t, int n) {
     kept.push_back(b);
   }
   bodies = kept;
-  toml::array poly{toml::array{0.0, 0.0}};
+  toml::array poly;  // (not poly{toml::array{...}}: that would copy the inner array)
+  poly.push_back(toml::array{0.0, 0.0});
   for (int k = 0; k < n; ++k) {
     const double x = kHeel - kSetback * k;
     poly.push_back(toml::array{x, kCourse * k});
