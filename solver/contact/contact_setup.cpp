@@ -114,6 +114,7 @@ ContactParameters ContactSetup::parameters(int ma, int mb) const {
 }
 
 bool ContactSetup::covers(const RigidBody& a, const RigidBody& b) const {
+  if (a.kinematic() && b.kinematic()) return false;  // neither can respond: no finite effective mass
   if (kind == ContactKind::block_block) return !a.wall() && !b.wall();
   if (kind == ContactKind::block_wall) return a.wall() != b.wall();
   return false;

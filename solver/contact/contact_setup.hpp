@@ -42,10 +42,11 @@ class ContactSetup {
   // The same for a soil particle.
   ContactSide soil_side(const State& s, std::size_t particle) const;
   ContactParameters parameters(int material_a, int material_b) const;
-  // True when this kind of contact acts between bodies a and b (two blocks; a block and a wall).
+  // True when this kind of contact acts between bodies a and b (two blocks; a block and a wall;
+  // never two kinematic bodies, walls or prescribed).
   bool covers(const RigidBody& a, const RigidBody& b) const;
   // For soil_block: the bodies soil can touch through it (not walls: soil meets those through
-  // boundary.walls, which a second, contact, support would double).
+  // boundary.walls, which a second, contact, support would double; prescribed bodies are covered).
   bool covers_soil(const RigidBody& b) const { return kind == ContactKind::soil_block && !b.wall(); }
 };
 

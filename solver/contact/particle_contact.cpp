@@ -34,9 +34,7 @@ void ParticleContact::initialise(State& s) {
         }
     }
     for (std::size_t j = i + 1; j < bodies.size(); ++j) {
-      const bool both_blocks = !bodies[i].wall() && !bodies[j].wall();
-      const bool one_wall = bodies[i].wall() != bodies[j].wall();
-      if ((setup_.kind == Kind::block_block && both_blocks) || (setup_.kind == Kind::block_wall && one_wall))
+      if (setup_.covers(bodies[i], bodies[j]))
         classes_.emplace_back(setup_.body_side(s, i), setup_.body_side(s, j));
     }
   }
@@ -142,7 +140,7 @@ void ParticleContact::rebuild_candidates(const State& s) {
       const std::size_t j = *it - ns;
       if (P.body[j] == P.body[i]) continue;
       const RigidBody& Bj = s.rigid.bodies[static_cast<std::size_t>(P.body[j])];
-      const bool wanted = setup_.kind == Kind::block_block ? (!Bj.wall() && j > i) : Bj.wall();
+      const bool wanted = setup_.covers(Bi, Bj) && (setup_.kind == Kind::block_block ? j > i : Bj.wall());
       if (!wanted) continue;
       const ContactSide a = setup_.body_side(s, static_cast<std::size_t>(P.body[j])), b = setup_.body_side(s, static_cast<std::size_t>(P.body[i]));
       Candidate c{static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(i), Vec2::Zero(), pair_law(a, b),

@@ -17,7 +17,7 @@ double Gravity::potential_energy(const State& s) const {
   double e = 0;
   for (std::size_t a = 0; a < s.soil.size(); ++a) e -= s.soil.m[a] * g_.dot(s.soil.x[a]);
   for (const auto& b : s.rigid.bodies)
-    if (!b.wall()) e -= b.mass * g_.dot(b.com);  // held bodies too: they fall once released
+    if (!b.kinematic()) e -= b.mass * g_.dot(b.com);  // held bodies too: they fall once released
   return e;
 }
 

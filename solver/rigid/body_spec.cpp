@@ -97,6 +97,22 @@ std::vector<BodySpec> read_bodies(const Scene& scene) {
     if ((b.wall || b.release_time >= 0) && (b.velocity.norm() > 0 || b.angular_velocity != 0))
       k.fail(k.has("velocity") ? "velocity" : "angular_velocity",
              "a fixed or held body (fixed = true or release_time) starts at rest");
+    if (k.has("prescribed_velocity")) {
+      if (b.wall) k.fail("prescribed_velocity", "given for a fixed body: a wall never moves (drop fixed = true)");
+      if (b.release_time >= 0)
+        k.fail("prescribed_velocity", "given with release_time: a prescribed body's motion is set, not released "
+                                      "(use prescribed_from for the time it starts)");
+      if (k.has("velocity") || k.has("angular_velocity"))
+        k.fail(k.has("velocity") ? "velocity" : "angular_velocity",
+               "given with prescribed_velocity: a prescribed body starts at rest and then moves at prescribed_velocity");
+      b.prescribed = true;
+      b.prescribed_velocity = k.vec2("prescribed_velocity", "m/s");
+      b.prescribed_from = k.number("prescribed_from", "s", Range::non_negative(), 0.0);
+      b.prescribed_ramp = k.number("prescribed_ramp", "s", Range::non_negative(), 0.0);
+    } else {
+      for (const char* key : {"prescribed_from", "prescribed_ramp"})
+        if (k.has(key)) k.fail(key, "given without prescribed_velocity");
+    }
     k.finish();
     out.push_back(std::move(b));
   }

@@ -22,6 +22,12 @@ struct BodySpec {
   double release_time = -1;   // s; >= 0: held fixed until then
   Vec2 velocity = Vec2::Zero();
   double angular_velocity = 0;
+  // A body driven at a set velocity (a wall translated away from the soil): at rest before
+  // prescribed_from, then prescribed_velocity whatever the forces on it; infinite mass in contacts.
+  bool prescribed = false;
+  Vec2 prescribed_velocity = Vec2::Zero();
+  double prescribed_from = 0;  // s
+  double prescribed_ramp = 0;  // s, the velocity rises linearly from 0 over this time
   bool block() const { return !wall; }
 };
 

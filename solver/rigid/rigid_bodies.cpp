@@ -26,6 +26,10 @@ void RigidBodiesEffect::initialise(State& s) {
     b.omega = spec.angular_velocity;
     b.outline = spec.outline;
     b.fixed = spec.wall || spec.release_time >= 0;
+    b.prescribed = spec.prescribed;
+    b.prescribed_velocity = spec.prescribed_velocity;
+    b.prescribed_from = spec.prescribed_from;
+    b.prescribed_ramp = spec.prescribed_ramp;
     if (spec.release_time >= 0) b.release_time = spec.release_time;
     std::vector<Vec2> local;
     if (spec.disc_diameter > 0) {
@@ -82,6 +86,13 @@ void RigidBodiesEffect::kick_bodies(State& s, double half_dt, bool fast_forces) 
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     if (!active_[i]) continue;
     RigidBody& b = bodies[i];
+    if (b.prescribed) {
+      // Set, not integrated: the velocity of the drift that follows this kick.
+      b.vel = b.prescribed_velocity_at(s.t);
+      b.omega = 0;
+      place_particles(s.rigid, i);
+      continue;
+    }
     b.vel += (half_dt / b.mass) * (fast_forces ? b.force_fast : b.force);          // eqs 14, 16
     b.omega += (half_dt / b.inertia) * (fast_forces ? b.torque_fast : b.torque);  // eqs 15, 17
     place_particles(s.rigid, i);

@@ -21,15 +21,30 @@ struct RigidBody {
   double torque_fast = 0;
   bool fixed = false;            // walls and held bodies do not move
   double release_time = std::numeric_limits<double>::infinity();  // a held body moves from this time on
+  // Prescribed motion: at rest before prescribed_from, then prescribed_velocity (no rotation),
+  // reached linearly over prescribed_ramp (a smooth start excites no stress wave in soil);
+  // contact forces still add to force and torque (the thrust on the wall is read from there) but
+  // never move it, so contacts treat it as infinitely heavy, like a wall.
+  bool prescribed = false;
+  Vec2 prescribed_velocity = Vec2::Zero();
+  double prescribed_from = 0, prescribed_ramp = 0;
+  Vec2 prescribed_velocity_at(double t) const {
+    if (t < prescribed_from) return Vec2::Zero();
+    if (t >= prescribed_from + prescribed_ramp) return prescribed_velocity;
+    return ((t - prescribed_from) / prescribed_ramp) * prescribed_velocity;
+  }
   std::vector<Vec2> outline;     // polygon vertices relative to com in the body frame
   double disc_radius = 0;        // > 0 for a disc (its outline is then a polygon for pictures only)
   std::size_t first = 0, count = 0;  // its boundary particles
   bool moving(double t) const { return !fixed || t >= release_time; }
   // A wall never moves (fixed, never released): contacts treat it as infinitely heavy.
   bool wall() const { return fixed && !(release_time < std::numeric_limits<double>::infinity()); }
+  // Its motion does not follow from forces (a wall or a prescribed body): infinitely heavy in
+  // contacts, and two such bodies never meet through a contact (the pair has no finite mass).
+  bool kinematic() const { return wall() || prescribed; }
   // The mass share one boundary particle stands for in a contact's effective mass (kg/m).
   double particle_mass() const {
-    return wall() ? std::numeric_limits<double>::infinity() : mass / static_cast<double>(count);
+    return kinematic() ? std::numeric_limits<double>::infinity() : mass / static_cast<double>(count);
   }
 };
 

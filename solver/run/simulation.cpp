@@ -306,7 +306,9 @@ double Simulation::kinetic_energy() const {
   double e = 0;
   const auto& soil = state_.soil;
   for (std::size_t a = 0; a < soil.size(); ++a) e += 0.5 * soil.m[a] * soil.v[a].squaredNorm();
-  for (const auto& b : state_.rigid.bodies) e += 0.5 * (b.mass * b.vel.squaredNorm() + b.inertia * b.omega * b.omega);
+  // A prescribed body's motion is imposed from outside (a source, like the work it does): not counted.
+  for (const auto& b : state_.rigid.bodies)
+    if (!b.prescribed) e += 0.5 * (b.mass * b.vel.squaredNorm() + b.inertia * b.omega * b.omega);
   return e;
 }
 

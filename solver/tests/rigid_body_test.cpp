@@ -121,6 +121,64 @@ TEST(RigidBody, HeldBodyMovesFromReleaseTime) {
   EXPECT_NEAR(sim.state().rigid.bodies[0].com.y(), -0.5 * 10.0 * t * t, 1e-12 + 10.0 * 1e-4 * t);
 }
 
+// A prescribed body is at rest before prescribed_from and then moves at prescribed_velocity
+// whatever acts on it (gravity here); its particles follow it rigidly.
+TEST(RigidBody, PrescribedBodyFollowsItsVelocity) {
+  Simulation sim(parse_scene(scene_text("[[bodies]]\nmaterial = \"alu\"\nboundary_spacing = 0.01\n"
+                                        "prescribed_velocity = [0.2, 0.0]\nprescribed_from = 0.05\n"
+                                        "rectangle = {centre = [0.0, 0.0], width = 0.1, height = 0.1}\n",
+                                        "[gravity]\nacceleration = [0.0, -10.0]\n", 2500, "\"gravity\", \"rigid_bodies\""),
+                             "prescribed.toml"));
+  const RigidBody& b = sim.state().rigid.bodies[0];
+  const Vec2 p0 = sim.state().rigid.particles.x[0];
+  while (sim.state().t < 0.05 - 1e-9) sim.step();
+  EXPECT_EQ(b.com, Vec2::Zero());
+  while (sim.state().t < 0.1 - 1e-9) sim.step();
+  // The start may fall one step (1e-4 s) either side of 0.05 s (t is a sum of dt's).
+  EXPECT_NEAR(b.com.x(), 0.2 * (sim.state().t - 0.05), 0.2 * 1e-4 + 1e-12);
+  EXPECT_EQ(b.com.y(), 0.0);
+  EXPECT_EQ(b.vel, Vec2(0.2, 0.0));
+  EXPECT_NEAR((sim.state().rigid.particles.x[0] - p0 - b.com).norm(), 0.0, 1e-12);
+}
+
+// With a ramp the velocity rises linearly: after from + ramp the body has travelled v (t - from -
+// ramp / 2) (the leapfrog integrates the linear rise exactly up to one step of timing).
+TEST(RigidBody, PrescribedRampIsLinear) {
+  Simulation sim(parse_scene(scene_text("[[bodies]]\nmaterial = \"alu\"\nboundary_spacing = 0.01\n"
+                                        "prescribed_velocity = [0.0, -0.3]\nprescribed_from = 0.02\nprescribed_ramp = 0.04\n"
+                                        "rectangle = {centre = [0.0, 0.0], width = 0.1, height = 0.1}\n"),
+                             "ramp.toml"));
+  const RigidBody& b = sim.state().rigid.bodies[0];
+  while (sim.state().t < 0.04 - 1e-9) sim.step();
+  EXPECT_NEAR(b.vel.y(), -0.3 * 0.5, 0.3 * 1e-4 / 0.04 + 1e-12);
+  while (sim.state().t < 0.1 - 1e-9) sim.step();
+  EXPECT_NEAR(b.com.y(), -0.3 * (sim.state().t - 0.02 - 0.02), 0.3 * 2e-4);
+}
+
+// A free block thrown at a prescribed body at rest bounces off it; the prescribed body does not
+// move (infinite mass in contacts) but the contact force on it is summed in its force, so a load on
+// it can be read.
+TEST(RigidBody, PrescribedBodyTakesContactForceWithoutMoving) {
+  const std::string bodies =
+      "[[bodies]]\nname = \"pusher\"\nmaterial = \"alu\"\nboundary_spacing = 0.01\nprescribed_velocity = [0.0, 0.0]\n"
+      "rectangle = {centre = [0.0, 0.0], width = 0.1, height = 0.1}\n"
+      "[[bodies]]\nname = \"free\"\nmaterial = \"alu\"\nboundary_spacing = 0.01\nvelocity = [-0.1, 0.0]\n"
+      "rectangle = {centre = [0.11, 0.0], width = 0.1, height = 0.1}\n";
+  std::string text = scene_text(bodies, "[contact]\ndamping_ratio = 0.0\n", 2500,
+                                "\"rigid_bodies\", \"contact.block_block\"");
+  text.replace(text.find("dt = 1e-4"), 9, "dt = 1e-6");
+  Simulation sim(parse_scene(text, "pusher.toml"));
+  const auto& bodies_now = sim.state().rigid.bodies;
+  double push = 0;
+  while (sim.state().t < 0.3) {
+    sim.step();
+    push = std::min(push, bodies_now[0].force_fast.x());
+  }
+  EXPECT_EQ(bodies_now[0].com, Vec2::Zero());
+  EXPECT_GT(bodies_now[1].vel.x(), 0.09);  // elastic bounce: back at ~ +0.1 m/s
+  EXPECT_LT(push, 0.0);                    // the free block pushed the prescribed one toward -x
+}
+
 TEST(RigidBody, BadInput) {
   const auto fails = expect_input_error;
   fails(scene_text("[[bodies]]\nmaterial = \"alu\"\nboundary_spacing = 0.01\n"
@@ -138,4 +196,12 @@ TEST(RigidBody, BadInput) {
   fails(scene_text("[[bodies]]\nmaterial = \"steel\"\nboundary_spacing = 0.01\n"
                    "rectangle = {centre = [0.0, 0.0], width = 0.1, height = 0.1}\n"), "names no [[materials]]");
   fails(scene_text(""), "no [[bodies]]");
+  const std::string box = "[[bodies]]\nmaterial = \"alu\"\nboundary_spacing = 0.01\n"
+                          "rectangle = {centre = [0.0, 0.0], width = 0.1, height = 0.1}\n";
+  fails(scene_text(box + "fixed = true\nprescribed_velocity = [0.1, 0.0]\n"), "a wall never moves");
+  fails(scene_text(box + "velocity = [0.1, 0.0]\nprescribed_velocity = [0.1, 0.0]\n"), "given with prescribed_velocity");
+  fails(scene_text(box + "release_time = 0.1\nprescribed_velocity = [0.1, 0.0]\n"), "given with release_time");
+  fails(scene_text(box + "prescribed_from = 0.1\n"), "without prescribed_velocity");
+  fails(scene_text(box + "prescribed_ramp = 0.1\n"), "without prescribed_velocity");
+  fails(scene_text(box + "prescribed_velocity = [0.1, 0.0]\nprescribed_from = -1.0\n"), "prescribed_from");
 }

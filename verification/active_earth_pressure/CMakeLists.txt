@@ -1,0 +1,4 @@
+add_executable(case_active_earth_pressure active_earth_pressure.cpp)
+target_link_libraries(case_active_earth_pressure PRIVATE sphcore vv_warnings)
+vv_add_case(active_earth_pressure COMMAND case_active_earth_pressure KIND verification TIER quick TIMEOUT 1800)
+vv_add_case(active_earth_pressure_full COMMAND case_active_earth_pressure --full KIND verification TIER full TIMEOUT 7200)
