@@ -41,7 +41,11 @@ struct Config {
   bool stepped = false;  // the six-block wall's stepped face (six prescribed blocks) instead of a vertical wall
   double dx = 0.005;     // m, soil spacing
   double speed = 0.002;  // m/s, the wall's speed away from the soil
-  double travel = 0.0006; // m, the wall's displacement at the end (active by ~0.2 mm: README)
+  // The base: free-slip for the smooth wall (Rankine's uniform active state is then an exact
+  // solution of the whole layer), no-slip for the rough wall and the stepped face, as in the
+  // six-block scene (Coulomb's wedge passes its slip plane's horizontal reaction to the base).
+  bool fixed_base = true;
+  double travel = 0.0012; // m, the wall's displacement at the end (active by ~0.2 mm: README)
 };
 
 double wall_mu() { return std::tan(std::min(std::atan(kMuBlockSoil), kPhi)); }
@@ -73,11 +77,12 @@ std::string scene_text(const Config& c) {
   } else {
     o << "rectangle = {min = [0.0, 0.0], max = [" << kSoilLength << ", " << kH << "]}\n";
   }
-  // The far side free-slip (a symmetry plane, as the six-block scene's); the base free-slip too, so
-  // the soil can reach Rankine's state of uniform lateral extension (a no-slip base holds the soil
-  // at the heel and adds shear the references leave out: README).
+  // The far side free-slip (a symmetry plane, as the six-block scene's). A free-slip base carries no
+  // shear, so the soil's horizontal equilibrium puts on the wall exactly the horizontal force on the
+  // far side, at least Rankine's whatever the wall friction: Coulomb's wedge needs a base that
+  // takes the slip plane's horizontal reaction (README).
   o << "[[walls]]\nname = \"far\"\npoint = [" << x0 << ", 0.0]\nnormal = [1.0, 0.0]\ntype = \"free_slip\"\n"
-    << "[[walls]]\nname = \"base\"\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\ntype = \"free_slip\"\n"
+    << "[[walls]]\nname = \"base\"\npoint = [0.0, 0.0]\nnormal = [0.0, 1.0]\ntype = \"" << (c.fixed_base ? "fixed" : "free_slip") << "\"\n"
     << "[artificial_viscosity]\nalpha = 0.5\nbeta = 0.5\n"
     << "[damping]\ncoefficient = 330.0\nuntil = " << kGeostatic << "\nbodies = false\n"
     << "[contact]\ndamping_ratio = 0.5\nmodel = \"" << c.model << "\"\n";
@@ -213,9 +218,10 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--full") full = true;
-    // --explore MODEL ROUGH(0/1) STEPPED(0/1) DX SPEED TRAVEL: one run, printed (not a case run).
+    // --explore MODEL ROUGH(0/1) STEPPED(0/1) DX SPEED TRAVEL [free]: one run, printed (not a case run).
     if (a == "--explore" && i + 6 < argc) {
       Config c;
+      c.fixed_base = !(i + 7 < argc && std::string(argv[i + 7]) == "free");
       c.model = argv[i + 1];
       c.rough = std::string(argv[i + 2]) == "1";
       c.stepped = std::string(argv[i + 3]) == "1";
@@ -234,7 +240,7 @@ int main(int argc, char** argv) {
                   "A rigid wall translated slowly away from the paper's ground (15 cm, K0, settled) shall carry, once "
                   "the soil is active, a horizontal thrust within 5 % of Rankine's Ka gamma H^2 / 2 (smooth wall) and "
                   "of Coulomb's (rough wall, delta = min(atan 0.56, phi)), applied within 5 % of H / 3, with each "
-                  "contact model, quasi-statically (the thrust changes by at most 1 % when the wall's speed is "
+                  "contact model (smooth: free-slip base; rough: no-slip base), quasi-statically (the thrust changes by at most 1 % when the wall's speed is "
                   "halved); the six-block wall's stepped face, translated the same way, within 5 % of the "
                   "limit-equilibrium stepped-face idealisation.");
   const double dx = full ? 0.0025 : 0.005;
@@ -275,6 +281,9 @@ int main(int argc, char** argv) {
       c.model = model;
       c.rough = rough;
       c.dx = dx;
+      c.fixed_base = rough;
+      // Smooth: active within 0.2 mm on the free-slip base; rough: within 0.4 mm on the fixed one.
+      c.travel = rough ? 0.0012 : 0.0006;
       const std::string wall = rough ? "rough" : "smooth";
       const std::string label = wall + ", " + model + ", " + tag;
       const std::string series = "thrust_" + wall + "_" + model;
@@ -340,6 +349,12 @@ int main(int argc, char** argv) {
              "limit equilibrium, stepped-face idealisation (analysis/limit_equilibrium.hpp)", Check::relative});
     res.add({"wall movement to active [" + label + "]", o.d_active, NAN, 0, "m", "", Check::info});
     res.add({"vertical force on the blocks [" + label + "]", o.fy, NAN, 0, "N/m", "", Check::info});
+    // The module's other idealisations of the same back, for the reader to place the measured thrust.
+    for (const auto i : analysis::kIdealisations)
+      if (i != analysis::Idealisation::stepped_face)
+        res.add({std::string("limit-equilibrium horizontal thrust, idealisation ") + analysis::to_string(i) + " [" + label + "]",
+                 analysis::analyse_wall(sw, i).interfaces.at(0).force_out, NAN, 0, "N/m",
+                 "analysis/limit_equilibrium.hpp", Check::info});
     rows.push_back({{"cells", {label, fmt(o.thrust_k0, "%.1f"), fmt(o.plateau, "%.2f"), fmt(p_stepped, "%.2f"),
                                fmt(100 * (o.plateau / p_stepped - 1), "%+.1f %%"), "-", "-",
                                fmt(o.d_active * 1e3, "%.3f mm"), "-"}},
@@ -353,7 +368,8 @@ int main(int argc, char** argv) {
                      "height / H", "mobilised delta", "movement to active", "change at half speed"}},
         {"rows", rows}}});
   res.extra()["parameters"] = {{"soil_spacing_m", dx}, {"height_m", kH}, {"soil_length_m", kSoilLength},
-                               {"wall_speed_m_s", Config{}.speed}, {"travel_m", Config{}.travel},
+                               {"wall_speed_m_s", Config{}.speed}, {"travel_m", {{"smooth", 0.0006}, {"rough", 0.0012}, {"stepped", 0.0012}}},
+                               {"base", {{"smooth", "free_slip"}, {"rough", "fixed"}, {"stepped", "fixed"}}},
                                {"ramp_s", kRamp}, {"settling_s", kGeostatic}, {"wall_mu_rough", wall_mu()}};
   return res.write();
 }
