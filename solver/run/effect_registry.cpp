@@ -6,6 +6,7 @@
 #include "contact/surface_contact.hpp"
 #include "boundary/periodic.hpp"
 #include "core/error.hpp"
+#include "forces/body_push.hpp"
 #include "forces/damping.hpp"
 #include "forces/gravity.hpp"
 #include "rigid/rigid_bodies.hpp"
@@ -58,6 +59,9 @@ const std::map<std::string, EffectEntry>& effect_registry() {
       {"forces.manufactured",
        {"verification: body force of the V1 manufactured solution ([manufactured])", {"manufactured"},
         make<ManufacturedForce>}},
+      {"forces.body_push",
+       {"verification: a horizontal load growing linearly in time on named bodies ([body_push])", {"body_push"},
+        make<BodyPush>}},
       {"forces.spring", {"verification: harmonic spring on each soil particle ([spring])", {"spring"}, make<Spring>}},
   };
   return registry;

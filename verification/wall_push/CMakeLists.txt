@@ -1,0 +1,5 @@
+add_executable(case_wall_push wall_push.cpp)
+target_link_libraries(case_wall_push PRIVATE sphcore vv_warnings)
+target_compile_definitions(case_wall_push PRIVATE SPH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# ~4 min a contact model on one core (stiff aluminium contacts: ~3e6 sub-steps a simulated second).
+vv_add_case(wall_push COMMAND case_wall_push KIND verification TIER full TIMEOUT 3600)

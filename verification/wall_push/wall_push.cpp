@@ -1,0 +1,289 @@
+// Case: the six-course wall pushed at its back without soil (README.md here). The blocks and the
+// base of data/scenes/six_block_collapse.toml, read from it, loaded on their back (-x) faces by a
+// horizontal push that grows linearly in time (forces.body_push), for both contact models: the
+// push at which the wall starts to slide, against mu_base W, and the course interface that slips
+// first; the overturning push of the same stack about its toes is the alternative reported.
+#include "core/error.hpp"
+#include "io/results.hpp"
+#include "run/simulation.hpp"
+#include "scene/scene.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace sph;
+
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) { throw InputError(path + ": " + what); }
+
+template <class T>
+T need(const std::string& path, toml::node_view<const toml::node> v, const std::string& key) {
+  if (const auto x = v.value<T>()) return *x;
+  fail(path, key + " is missing or has the wrong type");
+}
+
+struct Box {
+  std::string name, material;
+  bool fixed = false;
+  double spacing = 0;
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+struct StackWall {
+  std::vector<Box> bodies;  // the base first, then the blocks bottom up
+  double g = 9.81, block_density = 0, mu_block_block = 0, mu_block_base = 0, damping_ratio = 0;
+};
+
+// The benchmark scene's bodies, materials, friction and contact damping: what this case pushes.
+StackWall read_wall(const std::string& path) {
+  const toml::table t = toml::parse_file(path);
+  StackWall w;
+  w.g = -need<double>(path, t["gravity"]["acceleration"][1], "gravity.acceleration[1]");
+  const toml::array* bodies = t["bodies"].as_array();
+  if (!bodies) fail(path, "no [[bodies]]");
+  for (const auto& b : *bodies) {
+    const toml::node_view<const toml::node> bt(b);
+    Box x;
+    x.name = need<std::string>(path, bt["name"], "bodies.name");
+    x.material = need<std::string>(path, bt["material"], "bodies.material");
+    x.fixed = bt["fixed"].value_or(false);
+    x.spacing = need<double>(path, bt["boundary_spacing"], "bodies.boundary_spacing");
+    const auto r = bt["rectangle"];
+    x.x0 = need<double>(path, r["min"][0], "rectangle.min");
+    x.y0 = need<double>(path, r["min"][1], "rectangle.min");
+    x.x1 = need<double>(path, r["max"][0], "rectangle.max");
+    x.y1 = need<double>(path, r["max"][1], "rectangle.max");
+    w.bodies.push_back(x);
+  }
+  if (w.bodies.size() < 2 || !w.bodies[0].fixed) fail(path, "expected the fixed base first, then the blocks");
+  for (const auto& m : *t["materials"].as_array()) {
+    const toml::node_view<const toml::node> mt(m);
+    if (need<std::string>(path, mt["name"], "materials.name") == "block")
+      w.block_density = need<double>(path, mt["density"], "materials.density");
+  }
+  for (const auto& p : *t["friction"]["pairs"].as_array()) {
+    const toml::node_view<const toml::node> q(p);
+    const std::string a = need<std::string>(path, q["a"], "pairs.a"), b = need<std::string>(path, q["b"], "pairs.b");
+    const double mu = need<double>(path, q["mu"], "pairs.mu");
+    if (a == "block" && b == "block") w.mu_block_block = mu;
+    if ((a == "block" && b == "base") || (a == "base" && b == "block")) w.mu_block_base = mu;
+  }
+  if (!(w.block_density > 0 && w.mu_block_block > 0 && w.mu_block_base > 0))
+    fail(path, "needs the block material and the block-block and block-base friction pairs");
+  w.damping_ratio = need<double>(path, t["contact"]["damping_ratio"], "contact.damping_ratio");
+  return w;
+}
+
+double weight(const StackWall& w, std::size_t k) {
+  const Box& b = w.bodies[k];
+  return w.block_density * w.g * (b.x1 - b.x0) * (b.y1 - b.y0);
+}
+
+// Statics of the stack under the uniform push (each block carries P / n at its back face's
+// mid-height): for the part above each interface j (courses j..n-1), the push at which it would
+// turn backwards about the back edge of its support (the push below holds it up) and forwards
+// about its front toe (the overturning alternative). Rigid blocks, moments about the hinge.
+struct Hinges {
+  double hold = 0;                                                     // the largest backward limit
+  double overturn = std::numeric_limits<double>::infinity();           // the smallest forward limit
+  int overturn_interface = -1;
+};
+
+Hinges hinges(const StackWall& w) {
+  const std::size_t n = w.bodies.size() - 1;
+  Hinges h;
+  for (std::size_t j = 0; j < n; ++j) {
+    const Box& low = w.bodies[j];       // the support: the base (j = 0) or course j - 1
+    const Box& first = w.bodies[j + 1];  // the bottom course of the part
+    double W = 0, Wx = 0, arm = 0;
+    for (std::size_t k = j + 1; k <= n; ++k) {
+      const Box& b = w.bodies[k];
+      W += weight(w, k);
+      Wx += weight(w, k) * 0.5 * (b.x0 + b.x1);
+      arm += 0.5 * (b.y0 + b.y1) - first.y0;  // push share P / n at mid-height above the interface
+    }
+    const double xbar = Wx / W;
+    const double back = std::max(low.x0, first.x0), toe = std::min(low.x1, first.x1);
+    const double per_push = arm / static_cast<double>(n);  // moment of a unit total push
+    if (xbar < back) h.hold = std::max(h.hold, W * (back - xbar) / per_push);
+    const double over = W * (toe - xbar) / per_push;
+    if (over < h.overturn) h.overturn = over, h.overturn_interface = static_cast<int>(j);
+  }
+  return h;
+}
+
+std::string scene_text(const StackWall& w, const std::string& model, double start, double rate, double hold, double end) {
+  std::ostringstream o;
+  o.precision(17);
+  o << "effects = [\"gravity\", \"rigid_bodies\", \"contact.block_block\", \"contact.block_wall\", \"friction\", "
+       "\"forces.body_push\"]\n"
+    << "[domain]\nmin = [-0.05, -0.05]\nmax = [1.3, 0.3]\n[time]\nend = " << end << "\n[output]\nvtk = false\n"
+    << "[gravity]\nacceleration = [0.0, " << -w.g << "]\n"
+    << "[[materials]]\nname = \"block\"\ndensity = " << w.block_density << "\nyoung_modulus = 69e9\npoisson_ratio = 0.33\n"
+    << "[[materials]]\nname = \"base\"\ndensity = 2701.3\nyoung_modulus = 69e9\npoisson_ratio = 0.33\n"
+    << "[contact]\ndamping_ratio = " << w.damping_ratio << "\nmodel = \"" << model << "\"\n"
+    << "[friction]\npairs = [{a = \"block\", b = \"block\", mu = " << w.mu_block_block << "}, {a = \"block\", b = \"base\", mu = "
+    << w.mu_block_base << "}]\n"
+    << "[body_push]\nstart = " << start << "\nrate = " << rate << "\nbodies = [";
+  for (std::size_t k = 1; k < w.bodies.size(); ++k) o << (k > 1 ? ", " : "") << '"' << w.bodies[k].name << '"';
+  o << "]\n";
+  for (const Box& b : w.bodies) {
+    o << "[[bodies]]\nname = \"" << b.name << "\"\nmaterial = \"" << b.material << "\"\nboundary_spacing = " << b.spacing
+      << "\nrectangle = {min = [" << b.x0 << ", " << b.y0 << "], max = [" << b.x1 << ", " << b.y1 << "]}\n";
+    if (b.fixed) o << "fixed = true\n";
+    else o << "release_time = " << hold << "\n";
+  }
+  return o.str();
+}
+
+constexpr double kSlip = 1e-5;    // m: an interface has slipped once its two sides moved this far apart
+constexpr double kTurn = 1e-3;    // rad: a block has turned (tipping, not sliding)
+
+struct Push {
+  double slide_push = NAN;      // N/m: the push when the first interface slipped
+  int first_interface = -1;     // 0: base - course 1; j: course j - course j+1
+  std::vector<double> slip_push;  // per interface, NaN if it never slipped
+  double turn_push = NAN;       // the push when a block first turned by kTurn
+  double max_rotation = 0;
+  double wall_s = 0;
+  std::size_t steps = 0;
+};
+
+Push run(const StackWall& w, const std::string& model, double start, double rate, double hold, double end,
+         const std::string& csv_path) {
+  Simulation sim(parse_scene(scene_text(w, model, start, rate, hold, end), "wall_push"));
+  const auto& bodies = sim.state().rigid.bodies;
+  const std::size_t n = bodies.size() - 1;
+  Push p;
+  p.slip_push.assign(n, NAN);
+  std::vector<double> x0;
+  bool settled = false;
+  std::ofstream csv(csv_path);
+  csv << "t_s,push_N_per_m";
+  for (std::size_t j = 0; j < n; ++j) csv << ",slip" << j << "_m";
+  csv << '\n';
+  double next = 0;
+  RunOptions opt;
+  opt.progress = false;
+  // Reference poses a short while after the release (0.02 s: the contacts take up the weight, a
+  // few 1e-7 m); slips are measured from there.
+  opt.probe = [&](const Simulation& s) {
+    const double t = s.state().t;
+    if (t < hold + 0.02) return;
+    if (!settled) {
+      for (std::size_t k = 1; k <= n; ++k) x0.push_back(bodies[k].com.x());
+      settled = true;
+    }
+    const double push = start + rate * t;
+    bool out = t >= next;
+    if (out) csv << t << ',' << push;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double slip = (bodies[j + 1].com.x() - x0[j]) - (j > 0 ? bodies[j].com.x() - x0[j - 1] : 0.0);
+      if (out) csv << ',' << slip;
+      if (std::isnan(p.slip_push[j]) && std::abs(slip) > kSlip) {
+        p.slip_push[j] = push;
+        if (p.first_interface < 0) p.first_interface = static_cast<int>(j), p.slide_push = push;
+      }
+    }
+    if (out) csv << '\n', next = t + 0.01;
+    for (std::size_t k = 1; k <= n; ++k) {
+      p.max_rotation = std::max(p.max_rotation, std::abs(bodies[k].angle));
+      if (std::isnan(p.turn_push) && std::abs(bodies[k].angle) > kTurn) p.turn_push = push;
+    }
+  };
+  // Stop once the wall has slid clearly (1 mm at the first interface) or turned.
+  opt.stop_when = [&](const Simulation&) {
+    return (p.first_interface >= 0 && !std::isnan(p.slip_push[static_cast<std::size_t>(p.first_interface)]) &&
+            std::abs(bodies[static_cast<std::size_t>(p.first_interface) + 1].com.x() -
+                     x0[static_cast<std::size_t>(p.first_interface)]) > 1e-3) ||
+           p.max_rotation > 0.05;
+  };
+  const auto sum = sim.run(opt);
+  p.wall_s = sum["wall_time_s"];
+  p.steps = sim.state().step;
+  return p;
+}
+
+std::string fmt(double v, const char* f) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string scene = std::string(SPH_DATA_DIR) + "/scenes/six_block_collapse.toml";
+  double rate = 20;  // N/m/s (README: the onset is found within 0.9 % of mu W at this rate)
+  std::vector<std::string> models = {"particles", "surface"};
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--rate" && i + 1 < argc) rate = std::stod(argv[++i]);
+    if (a == "--model" && i + 1 < argc) models = {argv[++i]};
+  }
+  CaseResults res(argc, argv, "verification",
+                  "The six-course stack of the six-block scene without soil, pushed at its back by a horizontal load "
+                  "growing slowly, shall start to slide at mu_base W (within 2 %), at its base, with each contact model.");
+  const StackWall w = read_wall(scene);
+  double W = 0;
+  for (std::size_t k = 1; k < w.bodies.size(); ++k) W += weight(w, k);
+  const double slide_ref = w.mu_block_base * W;
+  const Hinges h = hinges(w);
+  // The push starts at 0.9 mu W: above what holds the battered stack up (it leans over its heels
+  // and would fall backwards on its own: 46.8 N/m = 0.61 mu W), below the sliding push. The blocks
+  // are held for 0.05 s and released into a stack already pushed.
+  const double start = 0.9 * slide_ref, hold = 0.05;
+  if (!(start > 1.2 * h.hold)) fail(scene, "the starting push does not hold the stack up with a 20 % margin");
+  const double end = hold + (1.3 * slide_ref - start) / rate;
+  std::printf("W = %.3f N/m, mu_base W = %.3f N/m, push to hold the stack up %.2f N/m, overturning push %.2f N/m "
+              "(interface %d), start %.2f N/m, rate %.1f N/m/s\n",
+              W, slide_ref, h.hold, h.overturn, h.overturn_interface, start, rate);
+  std::fflush(stdout);
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& model : models) {
+    const Push p = run(w, model, start, rate, hold, end, res.file("slip_" + model + ".csv"));
+    res.series("slip_" + model, res.file("slip_" + model + ".csv"));
+    std::printf("  %-9s slide at %.3f N/m (%.4f mu W), first interface %d, turned at %.3f N/m, max rotation %.2e rad "
+                "(%zu steps, %.0f s)\n",
+                model.c_str(), p.slide_push, p.slide_push / slide_ref, p.first_interface, p.turn_push, p.max_rotation,
+                p.steps, p.wall_s);
+    // 2 %: the surface model's friction is exact to 0.1 % (sliding_block) and the push grows by
+    // 0.6 % of mu W in the time a 1e-5 m slip takes to build up at this rate (README).
+    res.add({"push at the start of sliding [" + model + "]", p.slide_push, slide_ref, 0.02, "N/m",
+             "Coulomb: mu_base W (the base has the smallest friction; the uniform push loads every interface in "
+             "proportion to the weight above it)",
+             Check::relative});
+    res.add({"first interface to slip (0 = base) [" + model + "]", static_cast<double>(p.first_interface), 0, 0, "-",
+             "mu_base 0.60 < mu_block 0.62", Check::absolute});
+    res.add({"apparent friction at the base, push / W [" + model + "]", p.slide_push / W, w.mu_block_base, 0, "-", "",
+             Check::info});
+    res.add({"push when a block first turned by 1e-3 rad [" + model + "]", p.turn_push, h.overturn, 0, "N/m",
+             "rigid overturning about the toe", Check::info});
+    for (std::size_t j = 0; j < p.slip_push.size(); ++j)
+      res.add({"push when interface " + std::to_string(j) + " slipped [" + model + "]", p.slip_push[j], NAN, 0, "N/m", "",
+               Check::info});
+    rows.push_back({{"cells", {model, fmt(p.slide_push, "%.2f"), fmt(slide_ref, "%.2f"),
+                               fmt(100 * (p.slide_push / slide_ref - 1), "%+.2f %%"), std::to_string(p.first_interface),
+                               fmt(p.turn_push, "%.2f")}},
+                    {"passed", std::abs(p.slide_push / slide_ref - 1) <= 0.02 && p.first_interface == 0}});
+  }
+  res.add({"overturning push (rigid, about the toes) ", h.overturn, NAN, 0, "N/m", "statics", Check::info});
+  res.add({"push that holds the stack up (rigid, about the heels)", h.hold, NAN, 0, "N/m", "statics", Check::info});
+  res.extra()["review"] = nlohmann::json::array(
+      {{{"title", "Six-course stack pushed at its back, no soil"},
+        {"columns", {"model", "push at slide (N/m)", "mu_base W (N/m)", "error", "first interface", "push at 1e-3 rad turn"}},
+        {"rows", rows}}});
+  res.extra()["parameters"] = {{"rate_N_per_m_s", rate}, {"start_N_per_m", start}, {"hold_s", hold},
+                               {"slip_threshold_m", kSlip}, {"weight_N_per_m", W}};
+  return res.write();
+}
