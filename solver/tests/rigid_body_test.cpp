@@ -162,20 +162,20 @@ TEST(RigidBody, PrescribedBodyTakesContactForceWithoutMoving) {
   const std::string bodies =
       "[[bodies]]\nname = \"pusher\"\nmaterial = \"alu\"\nboundary_spacing = 0.01\nprescribed_velocity = [0.0, 0.0]\n"
       "rectangle = {centre = [0.0, 0.0], width = 0.1, height = 0.1}\n"
-      "[[bodies]]\nname = \"free\"\nmaterial = \"alu\"\nboundary_spacing = 0.01\nvelocity = [-0.1, 0.0]\n"
-      "rectangle = {centre = [0.11, 0.0], width = 0.1, height = 0.1}\n";
+      "[[bodies]]\nname = \"free\"\nmaterial = \"alu\"\nboundary_spacing = 0.01\nvelocity = [-1.0, 0.0]\n"
+      "rectangle = {centre = [0.105, 0.0], width = 0.1, height = 0.1}\n";
   std::string text = scene_text(bodies, "[contact]\ndamping_ratio = 0.0\n", 2500,
                                 "\"rigid_bodies\", \"contact.block_block\"");
   text.replace(text.find("dt = 1e-4"), 9, "dt = 1e-6");
   Simulation sim(parse_scene(text, "pusher.toml"));
   const auto& bodies_now = sim.state().rigid.bodies;
   double push = 0;
-  while (sim.state().t < 0.3) {
+  while (sim.state().t < 0.02) {
     sim.step();
     push = std::min(push, bodies_now[0].force_fast.x());
   }
   EXPECT_EQ(bodies_now[0].com, Vec2::Zero());
-  EXPECT_GT(bodies_now[1].vel.x(), 0.09);  // elastic bounce: back at ~ +0.1 m/s
+  EXPECT_GT(bodies_now[1].vel.x(), 0.9);   // elastic bounce (no damping): back at ~ +1 m/s
   EXPECT_LT(push, 0.0);                    // the free block pushed the prescribed one toward -x
 }
 

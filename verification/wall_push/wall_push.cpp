@@ -239,10 +239,12 @@ int main(int argc, char** argv) {
   for (std::size_t k = 1; k < w.bodies.size(); ++k) W += weight(w, k);
   const double slide_ref = w.mu_block_base * W;
   const Hinges h = hinges(w);
-  // The push starts at 0.9 mu W: above what holds the battered stack up (it leans over its heels
+  // The push starts at 0.8 mu W: above what holds the battered stack up (it leans over its heels
   // and would fall backwards on its own: 46.8 N/m = 0.61 mu W), below the sliding push. The blocks
-  // are held for 0.05 s and released into a stack already pushed.
-  const double start = 0.9 * slide_ref, hold = 0.05;
+  // are held for 0.05 s and released into a stack already pushed. Not closer to mu W: released at
+  // 0.9 mu W, the upper courses rock in the release transient (their contacts take up the weight
+  // only after the release) and interfaces 4-5 moved 1e-5 m at 70 N/m with both models (README).
+  const double start = 0.8 * slide_ref, hold = 0.05;
   if (!(start > 1.2 * h.hold)) fail(scene, "the starting push does not hold the stack up with a 20 % margin");
   const double end = hold + (1.3 * slide_ref - start) / rate;
   std::printf("W = %.3f N/m, mu_base W = %.3f N/m, push to hold the stack up %.2f N/m, overturning push %.2f N/m "
