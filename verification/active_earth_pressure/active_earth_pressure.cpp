@@ -260,6 +260,7 @@ int main(int argc, char** argv) {
   const double p_stepped = analysis::analyse_wall(sw, analysis::Idealisation::stepped_face).interfaces.at(0).force_out;
   std::printf("references: K0 %.2f N/m, Rankine %.2f N/m, Coulomb (delta %.2f deg) horizontal %.2f N/m, stepped face "
               "(limit equilibrium) %.2f N/m\n", p_k0, p_rankine, delta / kDeg, p_coulomb, p_stepped);
+  std::fflush(stdout);
 
   nlohmann::json rows = nlohmann::json::array();
   std::ofstream table(res.file("active_earth_pressure.csv"));
