@@ -48,10 +48,11 @@ class ContactSetup {
   // One side per soil material present, with its lightest particle's mass: what bounds the step.
   std::vector<ContactSide> lightest_soil_sides(const State& s) const;
   ContactParameters parameters(int material_a, int material_b) const;
-  // True when this kind of contact acts between bodies a and b (two blocks; a block and a wall).
+  // True when this kind of contact acts between bodies a and b (two blocks; a block and a wall;
+  // never two kinematic bodies, walls or prescribed).
   bool covers(const RigidBody& a, const RigidBody& b) const;
   // For soil_block: the bodies soil can touch through it (not walls: soil meets those through
-  // boundary.walls, which a second, contact, support would double).
+  // boundary.walls, which a second, contact, support would double; prescribed bodies are covered).
   bool covers_soil(const RigidBody& b) const { return kind == ContactKind::soil_block && !b.wall(); }
 };
 
