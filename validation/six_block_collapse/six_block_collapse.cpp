@@ -156,7 +156,7 @@ int main(int argc, char** argv) {
   res.note("VTK frames (soil.pvd, bodies.pvd) for ParaView in vtk_" + level + "/ next to this file.");
   res.note("Why the wall stands (validation/six_block_collapse/README.md, 'the limit state, part by part'): the block "
            "friction (sliding_block, flat_stop, wall_push) and the soil's thrust (active_earth_pressure) meet their "
-           "references; the whole wall sits 2-3 % above its limit state with the paper's inputs (six_block_strength: "
+           "references; the whole wall sits 4 % above its limit state with the paper's inputs (six_block_strength: "
            "the model's factor of safety; six_block_height: 6 courses stand, 7 fall), as the battered-back "
            "limit-equilibrium wedge predicts (six_block_limit_equilibrium). The experiment fell one course earlier.");
   res.extra()["blocks"] = table;
