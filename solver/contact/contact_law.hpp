@@ -1,6 +1,7 @@
 #pragma once
 // The soft contact law of one particle pair (paper sect. 2.3, eqs 19-27), as interpreted in
-// DESIGN.md ("Known slips"). Everything is per unit thickness (2D plane strain).
+// the lines below (the paper's eqs 19-27 carry slips: sign of the overlap, damping units,
+// thickness convention). Everything is per unit thickness (2D plane strain).
 //
 //   contact when d < (h_a + h_i)/2, overlap delta = (h_a + h_i)/2 - d > 0          (eqs 19, 21)
 //   1/E* = (1 - nu_a^2)/E_a + (1 - nu_i^2)/E_i,   1/G* = (2 - nu_a)/G_a + (2 - nu_i)/G_i (Mindlin)

@@ -1,5 +1,5 @@
 #pragma once
-// Manufactured solution of case V1 (VV-CASES.md) and the body force that makes it exact for linear
+// Manufactured solution of case V1 (verification/mms/README.md) and the body force that makes it exact for linear
 // elasticity; derivation in verification/mms/README.md. Plane strain, small strain:
 //   u(x, t) = A (sin kx sin ky, cos kx cos ky) sin(w t),   k = 2 pi / wavelength.
 // div u = 0, so sigma = 2 G eps (no volumetric part, sigma_zz = 0) and div sigma = G lap u = -2 k^2 G u;

@@ -15,7 +15,7 @@ TEST(MmsTimeOrder, LeapfrogIsSecondOrderOnAHarmonicOscillator) {
     err.push_back(L.error);
   }
   const auto fit = sph::analysis::fit_order(dt, err);
-  // 2 +- 0.1 (issue 4): the next error term is O(dt^4), ~1e-3 relative at w dt = 0.31 (n = 20).
+  // 2 +- 0.1 (verification/mms requirement): the next error term is O(dt^4), ~1e-3 relative at w dt = 0.31 (n = 20).
   EXPECT_NEAR(fit.order, 2.0, 0.1);
 }
 

@@ -1,4 +1,4 @@
-# Case W1 (VV-CASES.md): the six-block wall collapse. The model (wall_model.*) is a library the
+# Case W1 (README.md here): the six-block wall collapse. The model (wall_model.*) is a library the
 # input-uncertainty sample (validation/six_block_uncertainty) runs as well.
 add_library(six_block_model STATIC wall_model.cpp)
 target_link_libraries(six_block_model PUBLIC sphcore PRIVATE vv_warnings)

@@ -1,4 +1,4 @@
-// Case W1: collapse of the six-block segmental retaining wall (paper sect. 3-4, VV-CASES.md W1,
+// Case W1: collapse of the six-block segmental retaining wall (paper sect. 3-4,
 // README.md here). One resolution per run: --level coarse (0.5 cm soil spacing) or fine (0.25 cm,
 // the paper's). Geostatic phase with the blocks held, release, collapse until at rest; the run-out
 // of Block No. 1 (the farthest-travelling block, README) against the experiment and the paper's SPH.

@@ -1,5 +1,5 @@
 #pragma once
-// The six-block wall collapse (VV-CASES.md W1) as one function: scene file + uncertain inputs in,
+// The six-block wall collapse (README.md here) as one function: scene file + uncertain inputs in,
 // block positions, soil surface, failure zone and cost out. Shared by the validation case
 // (six_block_collapse) and the input-uncertainty sample (six_block_uncertainty).
 #include <nlohmann/json.hpp>

@@ -1,4 +1,4 @@
-# Input uncertainty of the six-block wall (issue 9 items 2-3): one CTest case per Latin-hypercube
+# Input uncertainty of the six-block wall: one CTest case per Latin-hypercube
 # point of the coarse model (so `ctest -j` spreads them) and a gather case with the sensitivities
 # and the ASME V&V 20 comparison. Each point costs one coarse run (about 1 minute on 2 cores).
 add_library(six_block_design STATIC design.cpp)

@@ -1,5 +1,5 @@
 #pragma once
-// The input-uncertainty design of the six-block wall (issue 9 item 2): Latin-hypercube sample of
+// The input-uncertainty design of the six-block wall: Latin-hypercube sample of
 // the paper's measured inputs over the ranges of data/six_block/README.md ("Input ranges").
 #include "wall_model.hpp"
 

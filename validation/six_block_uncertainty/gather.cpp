@@ -1,4 +1,4 @@
-// Gathers the six-block input-uncertainty sample (issue 9 item 2) and makes the ASME V&V 20-2009
+// Gathers the six-block input-uncertainty sample (README.md here) and makes the ASME V&V 20-2009
 // comparison of the run-out of Block No. 1 with the experiment (item 3):
 //   E = S - D,  u_val = sqrt(u_num^2 + u_input^2 + u_D^2)
 // S the model's run-out at the finest level that ran, D = 68 cm, u_num from the three-grid GCI
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
   CaseResults res(argc, argv, "validation",
                   "Propagate the stated input ranges of the six-block wall through the coarse model by a Latin "
                   "hypercube and compare the run-out with the experiment by ASME V&V 20: |E| against u_val.");
-  const std::string src = "issue 9 items 2-3; ASME V&V 20-2009";
+  const std::string src = "ASME V&V 20-2009 (README)";
   // The design itself: a Latin hypercube has exactly one point in each of the n strata of every input.
   {
     const auto design = wall::latin_hypercube(wall::kSamples, wall::kSeed);

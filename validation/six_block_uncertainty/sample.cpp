@@ -1,4 +1,4 @@
-// One point of the six-block input-uncertainty sample (issue 9 item 2): the coarse wall model at
+// One point of the six-block input-uncertainty sample (README.md here): the coarse wall model at
 // the inputs of Latin-hypercube point --sample i (design.hpp). Each point is its own CTest test so
 // `ctest -j` spreads them; six_block_uncertainty gathers them.
 #include "design.hpp"
@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   options.end_time = 6.1;
   const wall::Result r = wall::run(std::string(SPH_DATA_DIR) + "/scenes/six_block_collapse_coarse.toml",
                                    wall::with_values(point), options);
-  const std::string src = "issue 9 item 2";
+  const std::string src = "input-uncertainty design (README)";
   if (!r.completed) res.note("run stopped by a guard: " + r.diagnosis);
   res.add({"run completed without a guard stop", r.completed ? 1.0 : 0.0, 1.0, 1.0, "-", src, Check::at_least});
   res.add({"reached rest before the end time", r.at_rest ? 1.0 : 0.0, 1.0, 1.0, "-", src, Check::at_least});

@@ -1,4 +1,4 @@
-// Case V2: elastic column under gravity (VV-CASES.md). Static profile after damped settling and the
+// Case V2: elastic column under gravity (README.md here). Static profile after damped settling and the
 // period of the undamped oscillation after release, at several resolutions.
 #include "analysis/order_fit.hpp"
 #include "io/atomic_file.hpp"
@@ -155,14 +155,14 @@ int main(int argc, char** argv) {
   res.series("profile_40", res.file("profile_40.csv"));
   res.effects(effects, seconds);
 
-  const std::string src = "VV-CASES.md V2 (derived: weight above, lateral restraint, 1D wave)";
+  const std::string src = "derived: weight above, lateral restraint, 1D wave (README)";
   const Level& L40 = levels[2];
   // The paper's uncorrected SPH gradient of a linear field is m1 times the true one (lattice first
   // moment, kernel/lattice_moment.hpp): the column's stress is linear, so its error is that limit
   // from the coarsest level on, and does not fall with dx at fixed h/dx.
   const double lim = lattice_first_moment(base.h_over_dx) - 1.0;
   res.add({"lattice limiting error m1 - 1 (predicted)", lim, NAN, 0, "-", "Quinlan et al. 2006; lattice sum", Check::info});
-  // 2 %: the requirement at 40 particles over H.
+  // 2 %: the case's requirement at 40 particles over H (README).
   res.add({"L2 rel. error sigma_yy, 40/H", L40.l2_syy, 0.0, 0.02, "-", src, Check::at_most});
   // Sharp check: the error is the predicted limit, not something else (a wrong term would move it).
   // 10 % of the limit leaves room for the free-surface rows, which carry ~1/40 of the particles.

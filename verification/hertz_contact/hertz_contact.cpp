@@ -1,4 +1,4 @@
-// Case V4: Hertz contact (VV-CASES.md, README.md here). Head-on impacts of two discs and of a disc
+// Case V4: Hertz contact (README.md here). Head-on impacts of two discs and of a disc
 // on a fixed wall, through the real effects (rigid_bodies + contact.block_block / block_wall):
 // force-overlap law at every step, delta_max, t_c, restitution, energy drift, time-step
 // convergence against a GSL rk8pd solution, and a block dropped on a base.
@@ -204,7 +204,7 @@ int main(int argc, char** argv) {
                   "give delta_max = (5 m* v0^2/(4K))^(2/5), t_c = 2.9432 delta_max/v0 and restitution 1 within 1e-3, "
                   "converging in dt against a GSL rk8pd solution; damped restitution and a block drop are reported.");
   gsl_set_error_handler_off();
-  const std::string src = "VV-CASES.md V4 (energy balance of m* x'' = -K x^1.5)";
+  const std::string src = "energy balance of m* x'' = -K x^1.5 (derived, README)";
 
   // The t_c constant: t_c = 2 (delta_max / v0) int_0^1 (1 - x^(5/2))^(-1/2) dx. The integral is
   // (2/5) B(2/5, 1/2) (substitute u = x^(5/2)); by GSL QAWS with the (1 - x)^(-1/2) end weight.
@@ -228,9 +228,9 @@ int main(int argc, char** argv) {
   }
   const double tc_const = 2 * integral, tc_beta = 2 * 0.4 * gsl_sf_beta(0.4, 0.5);
   std::printf("  t_c constant: QAWS %.12f, 0.8 B(2/5, 1/2) %.12f\n", tc_const, tc_beta);
-  // VV-CASES.md's 2.9432 is the value truncated (not rounded) to 4 decimals: |error| < 1e-4.
+  // The often quoted 2.9432 is the value truncated (not rounded) to 4 decimals: |error| < 1e-4.
   res.add({"t_c constant 2 int (1-x^2.5)^-1/2 (QAWS)", tc_const, 2.9432, 1e-4, "-",
-           "VV-CASES.md constant, truncated to 4 decimals", Check::absolute});
+           "the quoted constant, truncated to 4 decimals", Check::absolute});
   res.add({"t_c constant, QAWS vs 0.8 B(2/5,1/2)", tc_const - tc_beta, 0.0, 1e-10, "-",
            "gsl_sf_beta; quadrature tolerance 1e-13", Check::absolute});
 
@@ -257,10 +257,10 @@ int main(int argc, char** argv) {
     // The force the effect applied is the law at the step's overlap: round-off of ~1e-12 Fmax.
     res.add({tag + ": max |F - K delta^1.5| / F_max", r.max_law_error / Fmax, 0.0, 1e-9, "-",
              "eq. 19-20 with the 2D convention", Check::at_most});
-    // Sampling a peak at dt = t_c/200 misses it by ~(pi dt/t_c)^2/8 ~ 3e-5; 1e-3 is the scale.
+    // Sampling a peak at dt = t_c/200 misses it by ~(pi dt/t_c)^2/8 ~ 3e-5; 1e-3 is the case's requirement.
     res.add({tag + ": delta_max rel. error", std::abs(r.delta_max - dmax) / dmax, 0.0, 1e-3, "-", src, Check::at_most});
     res.add({tag + ": t_c rel. error", std::abs(r.t_c - tc) / tc, 0.0, 1e-3, "-", src, Check::at_most});
-    // 1e-3: the requirement (Project Chrono's contact tests use the same).
+    // 1e-3: the case's requirement (Project Chrono's contact tests use the same).
     res.add({tag + ": restitution (damping off)", r.restitution, 1.0, 1e-3, "-", "energy conservation", Check::absolute});
     res.add({tag + ": max |E - E0|/E0 during impact", r.energy_drift, 0.0, 1e-3, "-",
              "leapfrog: bounded O((dt/t_c)^2) energy error", Check::at_most});

@@ -1,4 +1,4 @@
-// Case V1 (VV-CASES.md): order of accuracy by manufactured solutions. Three studies through the
+// Case V1 (README.md here): order of accuracy by manufactured solutions. Three studies through the
 // solver's own code (mms_study.hpp): the SPH operators on periodic lattices, the full solver on the
 // manufactured shear wave, and the leapfrog's order in dt. Derivations and error measures: README.md.
 #include "mms_study.hpp"
@@ -34,7 +34,7 @@ nlohmann::json judge(CaseResults& res, const std::string& what, const std::vecto
              "least squares, levels before saturation", Check::info});
   }
   const auto fit = an::fit_order(dx, to_limit, 3);
-  // 1.5: the requirement (expected 2, the kernel's smoothing error O(h^2), Quinlan et al. 2006).
+  // 1.5: the case's requirement (README) (expected 2, the kernel's smoothing error O(h^2), Quinlan et al. 2006).
   res.add({what + ": order of |error - lattice limit|, 3 finest", fit.order, 2.0, 1.5, "-",
            "Quinlan et al. 2006: O(h^2) to the limit", Check::at_least});
   res.add({what + ": that order's std. error", fit.order_stderr, NAN, 0, "-", "gsl_fit_linear", Check::info});
@@ -191,7 +191,7 @@ int main(int argc, char** argv) {
     csv.close();
     res.series("oscillator", res.file("oscillator.csv"));
     const auto fit = an::fit_order(dt, err);
-    // 2 +- 0.1: the requirement; leapfrog's next error term is O(dt^4), 1e-3 relative at w dt = 0.3.
+    // 2 +- 0.1: the case's requirement (README); leapfrog's next error term is O(dt^4), 1e-3 relative at w dt = 0.3.
     res.add({"leapfrog order in dt (harmonic oscillator)", fit.order, 2.0, 0.1, "-", "kick-drift-kick: O(dt^2)",
              Check::absolute});
     res.add({"leapfrog order std. error", fit.order_stderr, NAN, 0, "-", "gsl_fit_linear", Check::info});

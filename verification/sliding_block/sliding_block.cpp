@@ -107,7 +107,7 @@ double at(const Run& r, double t) {  // linear interpolation of x at time t
   return r.x.back();
 }
 
-// x'' = g (sin - mu cos) while sliding (v > 0), by GSL rk8pd (the reference the issue asks for;
+// x'' = g (sin - mu cos) while sliding (v > 0), by GSL rk8pd (the reference the case asks for;
 // for this piecewise-constant force it must agree with a t^2/2 to its tolerance).
 double rk8pd_distance(double theta, double T) {
   struct P { double a; } p{g * (std::sin(theta) - mu * std::cos(theta))};
@@ -227,7 +227,7 @@ int main(int argc, char** argv) {
   fr.close();
   res.series("apparent_friction", res.file("apparent_friction.csv"));
 
-  // Refinement of both spacings at the fixed ratio 1/1.618 (issue 9: a GCI for every resolution
+  // Refinement of both spacings at the fixed ratio 1/1.618 (a GCI for every resolution
   // study). The particle bumps are self-similar in s (amplitude and wavelength both scale with it),
   // so mu_app need not tend to mu as s -> 0; the GCI states whether the sequence converges at all.
   {

@@ -1,4 +1,4 @@
-// Soil-only Drucker-Prager collapse (issue 10, item 5): a stability demonstration without a reference.
+// Soil-only Drucker-Prager collapse: a stability demonstration without a reference.
 // Runs the scene twice, with and without stabilisation.artificial_stress, each until the soil is at
 // rest; after every step a probe checks every particle's yield function and, every few steps, the
 // smallest soil pair distance.
@@ -148,7 +148,7 @@ int main(int argc, char** argv) {
   const Outcome on = run(path, dx, true, res.file("vtk_artificial_stress_on"));
   const Outcome off = run(path, dx, false, res.file("vtk_artificial_stress_off"));
 
-  const std::string src = "issue 10 item 5 (demonstration, no reference)";
+  const std::string src = "demonstration, no reference (README)";
   for (const auto* o : {&on, &off}) {
     const std::string tag = o == &on ? ", AS on" : ", AS off";
     if (!o->completed) res.note("run" + tag + " aborted: " + o->diagnosis);

@@ -1,4 +1,4 @@
-// Stability cases of the soil solver (VV-CASES.md "Stability"): a run either gives a sound answer
+// Stability cases of the soil solver (README.md here): a run either gives a sound answer
 // or stops with a diagnosis. One program, one case per --which:
 //   cfl_sweep        stable up to the documented CFL factor; above it a guard stops the run
 //   long_rest        a geostatic column held 10 s stays at its geostatic state

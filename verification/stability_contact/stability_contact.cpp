@@ -1,4 +1,4 @@
-// Stability cases with rigid blocks, contact and tension (VV-CASES.md "Stability", issue 7 item 3):
+// Stability cases with rigid blocks, contact and tension (README.md here):
 //   stiff_stack          six aluminium blocks (69 GPa) on a fixed base against a fixed stopper, 1 s at rest
 //   fast_impact          an aluminium block hits a Drucker-Prager soil layer at 4 m/s
 //   tensile_instability  a free elastic plate stretched by its initial velocity, artificial stress off / on
@@ -333,14 +333,14 @@ TensileRun tensile_run(CaseResults& res, bool artificial_stress, double A) {
 void tensile_instability(CaseResults& res, bool) {
   // Judged at the strong stretch, A = 200 1/s: only there does the plain run clump, so only there
   // is the stabilisation under test. The weak stretch is reported for contrast.
-  const double bound = 0.5;  // fraction of dx (issue 7): a pair closer than dx/2 has clumped
+  const double bound = 0.5;  // fraction of dx (README): a pair closer than dx/2 has clumped
   nlohmann::json table = nlohmann::json::array();
   for (double A : {200.0, 40.0}) {
     const TensileRun off = tensile_run(res, false, A), on = tensile_run(res, true, A);
     const std::string a = " (A = " + std::to_string(static_cast<int>(A)) + " 1/s)";
     const bool judged = A == 200.0;
     res.add({"with artificial stress: min pair distance / dx" + a, on.min_ratio, 0.0, judged ? bound : 0.0, "-",
-             judged ? "no clumping: >= 0.5 dx (issue 7)" : "reported", judged ? Check::at_least : Check::info});
+             judged ? "no clumping: >= 0.5 dx (README)" : "reported", judged ? Check::at_least : Check::info});
     res.add({"without artificial stress: min pair distance / dx" + a, off.min_ratio, NAN, 0, "-", "reported", Check::info});
     res.add({"with artificial stress: first time below 0.5 dx" + a, on.t_below_half, NAN, 0, "s", "NaN: never", Check::info});
     res.add({"without artificial stress: first time below 0.5 dx" + a, off.t_below_half, NAN, 0, "s", "NaN: never",
