@@ -109,4 +109,10 @@ int CaseResults::write() {
   return 0;
 }
 
+std::string format_number(double value, const char* format) {
+  char b[64];
+  std::snprintf(b, sizeof b, format, value);
+  return b;
+}
+
 }  // namespace sph

@@ -65,4 +65,7 @@ class CaseResults {
 
 const char* to_string(Check c);
 
+// One number as text with a printf format (a cell of a review table, a note).
+std::string format_number(double value, const char* format);
+
 }  // namespace sph

@@ -205,11 +205,6 @@ Outcome run(const Config& c, const std::string& csv_path) {
   return out;
 }
 
-std::string fmt(double v, const char* f) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
 
 }  // namespace
 
@@ -325,11 +320,11 @@ int main(int argc, char** argv) {
         record(slow, wall, h, ref);
         res.add({"thrust change when the speed is halved [" + label + "]", o.plateau / h.plateau - 1, 0.0, 0.01, "-",
                  "quasi-static: independent of the speed", Check::absolute});
-        qs = fmt(100 * (o.plateau / h.plateau - 1), "%+.2f %%");
+        qs = format_number(100 * (o.plateau / h.plateau - 1), "%+.2f %%");
       }
-      rows.push_back({{"cells", {label, fmt(o.thrust_k0, "%.1f"), fmt(o.plateau, "%.2f"), fmt(ref, "%.2f"),
-                                 fmt(100 * (o.plateau / ref - 1), "%+.1f %%"), fmt(o.height / kH, "%.3f"),
-                                 fmt(d_mob / kDeg, "%.1f deg"), fmt(o.d_active * 1e3, "%.3f mm"), qs}},
+      rows.push_back({{"cells", {label, format_number(o.thrust_k0, "%.1f"), format_number(o.plateau, "%.2f"), format_number(ref, "%.2f"),
+                                 format_number(100 * (o.plateau / ref - 1), "%+.1f %%"), format_number(o.height / kH, "%.3f"),
+                                 format_number(d_mob / kDeg, "%.1f deg"), format_number(o.d_active * 1e3, "%.3f mm"), qs}},
                       {"passed", std::abs(o.plateau / ref - 1) <= 0.05 && std::abs(o.height / kH * 3 - 1) <= 0.05}});
     }
   // The stepped face: the six blocks of the six-block wall, each prescribed at the same velocity
@@ -356,9 +351,9 @@ int main(int argc, char** argv) {
         res.add({std::string("limit-equilibrium horizontal thrust, idealisation ") + analysis::to_string(i) + " [" + label + "]",
                  analysis::analyse_wall(sw, i).interfaces.at(0).force_out, NAN, 0, "N/m",
                  "analysis/limit_equilibrium.hpp", Check::info});
-    rows.push_back({{"cells", {label, fmt(o.thrust_k0, "%.1f"), fmt(o.plateau, "%.2f"), fmt(p_stepped, "%.2f"),
-                               fmt(100 * (o.plateau / p_stepped - 1), "%+.1f %%"), "-", "-",
-                               fmt(o.d_active * 1e3, "%.3f mm"), "-"}},
+    rows.push_back({{"cells", {label, format_number(o.thrust_k0, "%.1f"), format_number(o.plateau, "%.2f"), format_number(p_stepped, "%.2f"),
+                               format_number(100 * (o.plateau / p_stepped - 1), "%+.1f %%"), "-", "-",
+                               format_number(o.d_active * 1e3, "%.3f mm"), "-"}},
                     {"passed", std::abs(o.plateau / p_stepped - 1) <= 0.05}});
   }
   table.close();

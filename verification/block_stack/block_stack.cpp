@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
       res.add({"max block displacement at rest, base " + label + " [" + model + "]", r.drift, 0.0, 1e-6, "m",
                "requirement (at rest nothing moves)", Check::at_most});
       res.add({"max rocking at rest, base " + label + " [" + model + "]", r.rocking, NAN, 0, "rad", "", Check::info});
-      cells.push_back(vv::fmt(r.drift, "%.2e m") + " / " + vv::fmt(r.rocking, "%.1e rad"));
+      cells.push_back(format_number(r.drift, "%.2e m") + " / " + format_number(r.rocking, "%.1e rad"));
       ok = ok && r.drift <= 1e-6;
     }
     rows.push_back({{"cells", cells}, {"passed", ok}});

@@ -2,19 +2,11 @@
 // Scenes of rectangular rigid blocks on a fixed base without soil, written as TOML for the contact
 // cases (flat_stop, block_stack): effects gravity, rigid_bodies, contact.block_wall (and
 // contact.block_block when there are several blocks), friction.
-#include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
 
 namespace vv {
-
-// One number as text for a review table.
-inline std::string fmt(double v, const char* format) {
-  char b[64];
-  std::snprintf(b, sizeof b, format, v);
-  return b;
-}
 
 struct BlockMaterial {
   double density = 2701.3, young = 69e9, poisson = 0.33;  // the paper's aluminium blocks (sect. 3)

@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
     res.add({"max rotation" + tag, rot, 0.0, 1e-3, "rad", "requirement (a flat block on a flat base does not tip)",
              Check::at_most});
     res.add({"wall time, 12 runs" + tag, wall, NAN, 0, "s", "", Check::info});
-    rows.push_back({{"cells", {model, vv::fmt(100 * err, "%.3f %%"), vv::fmt(lift, "%.2e m"), vv::fmt(rot, "%.2e rad"), vv::fmt(wall, "%.1f s")}},
+    rows.push_back({{"cells", {model, format_number(100 * err, "%.3f %%"), format_number(lift, "%.2e m"), format_number(rot, "%.2e rad"), format_number(wall, "%.1f s")}},
                     {"passed", err <= 0.01 && lift <= 0.01 * H && rot <= 1e-3}});
   }
   csv.close();

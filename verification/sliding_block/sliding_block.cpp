@@ -95,11 +95,6 @@ Run run(const Setup& c) {
   return r;
 }
 
-std::string fmt(double v, const char* f) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
 
 double at(const Run& r, double t) {  // linear interpolation of x at time t
   for (std::size_t k = 1; k < r.t.size(); ++k)
@@ -273,8 +268,8 @@ int main(int argc, char** argv) {
   {
     auto row = [&](const std::string& model, const Sweep& w) {
       const bool ok = w.worst_slide <= 0.02 && w.worst_creep <= 1e-6 && std::abs(stop_error[model]) <= 0.02;
-      return nlohmann::json{{"cells", {model, fmt(100 * w.worst_slide, "%.2f %%"), fmt(w.worst_creep, "%.1e m"),
-                                       fmt(w.mu_45, "%.4f"), fmt(100 * stop_error[model], "%+.2f %%")}},
+      return nlohmann::json{{"cells", {model, format_number(100 * w.worst_slide, "%.2f %%"), format_number(w.worst_creep, "%.1e m"),
+                                       format_number(w.mu_45, "%.4f"), format_number(100 * stop_error[model], "%+.2f %%")}},
                             {"passed", ok}};
     };
     res.extra()["review"] = nlohmann::json::array(

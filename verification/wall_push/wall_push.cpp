@@ -222,11 +222,6 @@ Push run(const StackWall& w, const std::string& model, double start, double rate
   return p;
 }
 
-std::string fmt(double v, const char* f) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
 
 }  // namespace
 
@@ -290,10 +285,10 @@ int main(int argc, char** argv) {
     for (std::size_t j = 0; j < p.slip_push.size(); ++j)
       res.add({"push when interface " + std::to_string(j) + " slipped [" + model + "]", p.slip_push[j], NAN, 0, "N/m", "",
                Check::info});
-    rows.push_back({{"cells", {model, fmt(p.onset_push, "%.2f"), fmt(slide_ref, "%.2f"),
-                               fmt(100 * (p.onset_push / slide_ref - 1), "%+.2f %%"),
-                               fmt(p.slide_push, "%.2f") + " (interface " + std::to_string(p.first_interface) + ")",
-                               std::to_string(p.slid_interface), fmt(p.turn_push, "%.2f")}},
+    rows.push_back({{"cells", {model, format_number(p.onset_push, "%.2f"), format_number(slide_ref, "%.2f"),
+                               format_number(100 * (p.onset_push / slide_ref - 1), "%+.2f %%"),
+                               format_number(p.slide_push, "%.2f") + " (interface " + std::to_string(p.first_interface) + ")",
+                               std::to_string(p.slid_interface), format_number(p.turn_push, "%.2f")}},
                     {"passed", std::abs(p.onset_push / slide_ref - 1) <= 0.02 && p.first_interface == 0}});
   }
   res.add({"overturning push (rigid, about the toes) ", h.overturn, NAN, 0, "N/m", "statics", Check::info});
