@@ -343,4 +343,12 @@ nlohmann::json wall_result_json(const WallResult& r) {
           {"interfaces", ifs}};
 }
 
+double critical_courses(SegmentalWall w, Idealisation i, int max_courses) {
+  for (int n = 1; n <= max_courses; ++n) {
+    w.courses = n;
+    if (analyse_wall(w, i).fs_sliding < 1) return n;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 }  // namespace sph::analysis

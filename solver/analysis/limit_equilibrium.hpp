@@ -139,6 +139,10 @@ WedgeProblem wall_wedge(const SegmentalWall& wall, Idealisation idealisation, in
 // stepped face, above interface j (idealisations b, d), N/m (README eq. LE-8).
 double caught_soil_weight(const SegmentalWall& wall, int interface);
 
+// The critical number of courses: the smallest n with FS_sliding < 1 under an idealisation,
+// searched up to max_courses (NaN when none is found).
+double critical_courses(SegmentalWall wall, Idealisation idealisation, int max_courses = 60);
+
 nlohmann::json wall_result_json(const WallResult& r);
 
 }  // namespace sph::analysis

@@ -19,10 +19,10 @@ namespace {
 using sph::RigidBody;
 using sph::State;
 
-// The scene's regular wall (data/scenes/six_block_collapse.toml header): course k (0 = bottom)
-// spans x in [kHeel - kSetback k, kHeel + kWidth - kSetback k], y in [kCourse k, kCourse (k + 1)].
-constexpr double kHeel = 0.500, kWidth = 0.032, kCourse = 0.025, kSetback = 0.013;  // m
-
+// The scene's regular wall (data/scenes/six_block_collapse.toml header), as the limit-equilibrium
+// module describes it: course k (0 = bottom) spans x in [heel - setback k, heel + width - setback k],
+// y in [height k, height (k + 1)].
+const sph::analysis::SegmentalWall kWall{};
 // The scene rewritten for a wall of n courses: blocks above n dropped, blocks up to n made as
 // copies of the top one moved course by course, the soil's stepped polygon rebuilt to the top of
 // course n.
@@ -38,22 +38,23 @@ void set_courses(toml::table& t, int n) {
   for (int k = 0; k < n; ++k) {
     toml::table b = top;
     b.insert_or_assign("name", "block" + std::to_string(k + 1));
-    const double x0 = kHeel - kSetback * k, y0 = kCourse * k;
-    b.insert_or_assign("rectangle", toml::table{{"min", toml::array{x0, y0}}, {"max", toml::array{x0 + kWidth, y0 + kCourse}}});
+    const double x0 = kWall.heel_x - kWall.setback * k, y0 = kWall.block_height * k;
+    b.insert_or_assign("rectangle", toml::table{{"min", toml::array{x0, y0}},
+                                                {"max", toml::array{x0 + kWall.block_width, y0 + kWall.block_height}}});
     kept.push_back(b);
   }
   bodies = kept;
   toml::array poly;  // (not poly{toml::array{...}}: that would copy the inner array)
   poly.push_back(toml::array{0.0, 0.0});
   for (int k = 0; k < n; ++k) {
-    const double x = kHeel - kSetback * k;
-    poly.push_back(toml::array{x, kCourse * k});
-    poly.push_back(toml::array{x, kCourse * (k + 1)});
+    const double x = kWall.heel_x - kWall.setback * k;
+    poly.push_back(toml::array{x, kWall.block_height * k});
+    poly.push_back(toml::array{x, kWall.block_height * (k + 1)});
   }
-  poly.push_back(toml::array{0.0, kCourse * n});
+  poly.push_back(toml::array{0.0, kWall.block_height * n});
   auto& soil = *(*t["soil"].as_array()).get(0)->as_table();
   soil.insert_or_assign("polygon", poly);
-  soil.insert_or_assign("surface_y", kCourse * n);
+  soil.insert_or_assign("surface_y", kWall.block_height * n);
 }
 
 // The scene with the uncertain inputs written in: the soil material (the first [[materials]]) and
@@ -106,6 +107,17 @@ std::vector<Block> blocks_of(const State& s, const std::vector<std::size_t>& ids
 
 }  // namespace
 
+sph::analysis::SegmentalWall reference_wall(const Inputs& in, int courses) {
+  sph::analysis::SegmentalWall w;
+  w.courses = courses;
+  w.phi = in.friction_angle_deg * std::numbers::pi / 180;
+  w.soil_unit_weight = in.unit_weight;
+  w.mu_block_block = in.mu_block_block;
+  w.mu_block_base = in.mu_block_base;
+  w.mu_block_soil = in.mu_block_soil;
+  return w;
+}
+
 Result run(const std::string& scene_path, const Inputs& inputs, const Options& opt) {
   auto table = scene_table(scene_path, inputs);
   if (opt.end_time > 0) (*table)["time"].as_table()->insert_or_assign("end", opt.end_time);
@@ -145,7 +157,7 @@ Result run(const std::string& scene_path, const Inputs& inputs, const Options& o
   r.initial = blocks_of(st, ids);
   double soil_mass = 0;
   for (double m : st.soil.m) soil_mass += m;
-  const double energy_scale = soil_mass * kG * kCourse * courses;  // M g H, H the soil's height
+  const double energy_scale = soil_mass * kG * kWall.block_height * courses;  // M g H, H the soil's height
 
   std::ofstream ts;
   if (!opt.series_csv.empty()) {

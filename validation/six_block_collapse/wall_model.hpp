@@ -2,6 +2,8 @@
 // The six-block wall collapse (README.md here) as one function: scene file + uncertain inputs in,
 // block positions, soil surface, failure zone and cost out. Shared by the validation case
 // (six_block_collapse) and the input-uncertainty sample (six_block_uncertainty).
+#include "analysis/limit_equilibrium.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <array>
@@ -81,5 +83,9 @@ constexpr double kCollapseMove = 0.0125;     // m, half a block height
 constexpr double kCollapseAngleDeg = 15.0;   // deg: beyond the few degrees a standing wall settles by
 
 Result run(const std::string& scene_path, const Inputs& inputs, const Options& options);
+
+// The limit-equilibrium model of the same wall with the same inputs (the scene's regular wall:
+// the geometry defaults of analysis::SegmentalWall are the scene's), n courses.
+sph::analysis::SegmentalWall reference_wall(const Inputs& inputs, int courses = kCourses);
 
 }  // namespace wall

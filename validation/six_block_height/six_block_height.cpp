@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <numbers>
 #include <string>
 #include <vector>
 
@@ -46,10 +45,7 @@ int main(int argc, char** argv) {
     nlohmann::json row = {{"courses", n}, {"collapsed", r.collapsed}, {"largest_move_m", r.largest_move},
                           {"largest_turn_deg", r.largest_turn_deg}, {"runout_m", runout}, {"completed", r.completed}};
     for (const auto id : analysis::kIdealisations) {
-      analysis::SegmentalWall w;
-      w.courses = n;
-      w.phi = 19.8 * std::numbers::pi / 180;
-      const double fs = analysis::analyse_wall(w, id).fs_sliding;
+      const double fs = analysis::analyse_wall(wall::reference_wall(wall::Inputs{}, n), id).fs_sliding;
       csv << ',' << fs;
       row[std::string("fs_") + analysis::to_string(id)] = fs;
     }
@@ -66,17 +62,10 @@ int main(int argc, char** argv) {
   // An integer: tolerance 0. 0 when no height of the study collapsed (the critical n lies above).
   res.add({"critical number of courses (smallest that collapses; 0: none up to the largest run)",
            static_cast<double>(critical), 6.0, 0.0, "-", "experiment, paper sect. 3", Check::absolute});
-  for (const auto id : analysis::kIdealisations) {
-    int le = 0;
-    for (int n = 1; n <= 60 && le == 0; ++n) {
-      analysis::SegmentalWall w;
-      w.courses = n;
-      w.phi = 19.8 * std::numbers::pi / 180;
-      if (analysis::analyse_wall(w, id).fs_sliding < 1) le = n;
-    }
-    res.add({std::string("limit-equilibrium critical courses, ") + analysis::to_string(id), static_cast<double>(le), NAN, 0,
-             "-", "solver/analysis/limit_equilibrium.hpp", Check::info});
-  }
+  for (const auto id : analysis::kIdealisations)  // NaN (null): none up to 60 courses
+    res.add({std::string("limit-equilibrium critical courses, ") + analysis::to_string(id),
+             analysis::critical_courses(wall::reference_wall(wall::Inputs{}), id), NAN, 0, "-",
+             "solver/analysis/limit_equilibrium.hpp", Check::info});
   res.extra()["parameters"] = {{"level", level}, {"scene", scene}};
   return res.write();
 }

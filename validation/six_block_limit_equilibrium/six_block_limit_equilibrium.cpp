@@ -110,15 +110,6 @@ struct InputSet {
   SegmentalWall wall;
 };
 
-// First course with FS_sliding < 1 (NaN if none up to kSearchMax).
-double critical_courses(SegmentalWall w, Idealisation i) {
-  for (int n = 1; n <= kSearchMax; ++n) {
-    w.courses = n;
-    if (analyse_wall(w, i).fs_sliding < 1) return n;
-  }
-  return std::numeric_limits<double>::quiet_NaN();
-}
-
 // Minimum of the sliding FS over the course interfaces j >= 1 (infinity for one course).
 std::pair<double, int> course_sliding(const WallResult& r) {
   double fs = std::numeric_limits<double>::infinity();
@@ -227,8 +218,8 @@ int main(int argc, char** argv) {
   const std::string exp_src = "experiment (paper sect. 4): 5 courses stood, 6 collapsed";
   for (Idealisation i : kIdealisations) {
     const std::string id = to_string(i);
-    const double crit = critical_courses(paper, i);
-    const double weak = critical_courses(sets[1].wall, i), strong = critical_courses(sets[2].wall, i);
+    const double crit = critical_courses(paper, i, kSearchMax);
+    const double weak = critical_courses(sets[1].wall, i, kSearchMax), strong = critical_courses(sets[2].wall, i, kSearchMax);
     std::printf("critical n (%s): paper %g, weakest %g, strongest %g\n", id.c_str(), crit, weak, strong);
     // Integer-valued: tolerance 0 (the same n, not a near miss).
     res.add({"critical courses, " + id + ", paper inputs", crit, double(kExperimentCritical), 0, "courses", exp_src,

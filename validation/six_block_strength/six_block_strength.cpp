@@ -41,12 +41,7 @@ double reference_factor(analysis::Idealisation id) {
   gsl_function f;
   f.params = &p;
   f.function = [](double F, void* q) {
-    const wall::Inputs in = reduced(F);
-    analysis::SegmentalWall w;
-    w.phi = in.friction_angle_deg * kDeg;
-    w.mu_block_block = in.mu_block_block;
-    w.mu_block_base = in.mu_block_base;
-    w.mu_block_soil = in.mu_block_soil;
+    const analysis::SegmentalWall w = wall::reference_wall(reduced(F));
     return analysis::analyse_wall(w, static_cast<P*>(q)->id).fs_sliding - 1.0;
   };
   if (f.function(1.0, &p) <= 0) return 1.0;  // fails already without reduction
