@@ -2,6 +2,7 @@
 //                                    sph effects   (lists the effects a scene may name)
 #include "core/error.hpp"
 #include "run/effect_registry.hpp"
+#include "run/openmp_defaults.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
 
@@ -85,6 +86,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  sph::apply_openmp_defaults(argv);
   if (argc < 2) return usage();
   const std::string cmd = argv[1];
   try {

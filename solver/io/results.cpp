@@ -1,6 +1,7 @@
 #include "io/results.hpp"
 
 #include "io/atomic_file.hpp"
+#include "scene/cfl_override.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -40,6 +41,15 @@ CaseResults::CaseResults(int argc, char** argv, std::string kind, std::string re
     if (a == "--case") name_ = argv[++i];
     else if (a == "--results") dir_ = argv[++i];
     else if (a == "--tier") tier_ = argv[++i];
+    else if (a == "--cfl") {
+      const std::string v = argv[++i];
+      char* end = nullptr;
+      const double cfl = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !(cfl > 0 && cfl <= 2.0))
+        throw std::invalid_argument(std::string(argv[0]) + ": --cfl '" + v + "': a number in (0, 2] (time.cfl)");
+      cfl_override() = cfl;
+      extra_["overrides"]["time.cfl"] = cfl;
+    }
   }
   if (name_.empty() || dir_.empty())
     throw std::invalid_argument(std::string(argv[0]) + ": usage: --case NAME --results DIR");

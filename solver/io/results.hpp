@@ -33,7 +33,9 @@ struct Metric {
 
 class CaseResults {
  public:
-  // Reads --case NAME --results DIR from the command line (the vv_add_case convention).
+  // Reads --case NAME --results DIR from the command line (the vv_add_case convention), and
+  // --cfl X: every scene the case builds runs with time.cfl = X (scene/scene.hpp, cfl_override),
+  // recorded in the results as overrides.time.cfl; a point of a time-step study, not a judged run.
   CaseResults(int argc, char** argv, std::string kind, std::string requirement);
 
   const std::string& name() const { return name_; }

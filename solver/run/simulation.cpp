@@ -40,8 +40,15 @@ void Simulation::timed(const std::string& what, F&& f) {
   seconds_[what] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-Simulation::Simulation(const Scene& scene) : scene_(scene), skin_(scene.neighbour_skin) {
-  if (scene_.threads > 0) omp_set_num_threads(scene_.threads);
+// A scene that fixes run.threads gets exactly that many; otherwise the governor chooses, step by
+// step, between all the threads OpenMP offers (OMP_NUM_THREADS) and one.
+static int set_thread_limit(const Scene& s) {
+  if (s.threads > 0) omp_set_num_threads(s.threads);
+  return s.threads > 0 ? 1 : omp_get_max_threads();
+}
+
+Simulation::Simulation(const Scene& scene)
+    : scene_(scene), skin_(scene.neighbour_skin), governor_(set_thread_limit(scene_)) {
   effects_ = make_effects(scene_);
   if (!scene_.soil.empty()) {
     fill_soil(scene_, state_.soil);
@@ -406,7 +413,8 @@ nlohmann::json Simulation::summary(const std::string& status, const std::string&
   j["dt_s"] = state_.dt;
   j["body_substeps"] = last_substeps_;
   j["wall_time_s"] = wall_;
-  j["threads"] = omp_get_max_threads();
+  j["threads"] = scene_.threads > 0 ? scene_.threads : governor_.max_threads();
+  if (governor_.max_threads() > 1) j["thread_governor"] = governor_.summary();
   j["effects"] = effect_names();
   j["effect_seconds"] = effect_seconds();
   j["energies_J_per_m"] = energies();
@@ -470,8 +478,15 @@ nlohmann::json Simulation::run(const RunOptions& opt) {
       next_frame = state_.t + cadence;
     }
     // Stop within half a step of the end time rather than overshoot by a full one.
+    struct ReleaseThreads {
+      const ThreadGovernor& g;
+      ~ReleaseThreads() { g.release(); }
+    } release_threads{governor_};
     while (state_.t + 0.5 * state_.dt < end) {
+      governor_.before_step();
+      const auto s0 = std::chrono::steady_clock::now();
       step();
+      governor_.after_step(std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count());
       if (opt.probe) opt.probe(*this);
       if ((frames || bodies) && state_.t + 0.5 * state_.dt >= next_frame) {
         output();

@@ -3,6 +3,7 @@
 // neighbour search, the stable time step, run-time guards, output cadence and progress.
 #include "neighbours/verlet_skin.hpp"
 #include "run/effect.hpp"
+#include "run/thread_governor.hpp"
 #include "scene/scene.hpp"
 
 #include <nlohmann/json.hpp>
@@ -79,6 +80,7 @@ class Simulation {
   Scene scene_;
   State state_;
   VerletSkin skin_;
+  ThreadGovernor governor_;
   std::vector<std::unique_ptr<Effect>> effects_;
   std::map<std::string, double> seconds_;
   double wall_ = 0;

@@ -3,6 +3,7 @@
 #include "core/count_limits.hpp"
 #include "core/error.hpp"
 #include "run/effect_registry.hpp"
+#include "scene/cfl_override.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -187,6 +188,7 @@ Scene parse_scene(std::shared_ptr<toml::table> root, const std::string& file) {
         time.fail("dt", *why);
     time.finish();
   }
+  if (cfl_override() > 0) s.cfl = cfl_override();
 
   if (auto out = top.table("output")) {
     s.output_every = out->number("every", "s", Range::non_negative(), 0.0);

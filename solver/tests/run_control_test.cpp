@@ -137,6 +137,30 @@ TEST(RunControl, EscapedGrainIsRemovedAndCounted) {
   }
 }
 
+// Energy guard: without a source the total energy cannot grow, so energy that appears from nowhere
+// (what an unstable step produces) stops the run with the guard's diagnosis. The block at rest is
+// given, after the guard has taken its reference, a kinetic energy three times the mechanical
+// energy in play (kinetic + elastic; the guard's bound is half of the largest such energy seen,
+// which then includes the injected energy: the guard must trip once the injection exceeds what was
+// there before). Another guard stopping it instead, or none, is a failure.
+TEST(RunControl, EnergyFromNowhereStopsTheRunWithTheEnergyGuard) {
+  Simulation sim(parse_scene(scene("[time]\nend = 1.0", ""), "energy.toml"));
+  for (int k = 0; k < 20; ++k) sim.step();  // the guard takes its reference at step 10
+  double in_play = sim.kinetic_energy();
+  for (const auto& e : sim.effects())
+    if (e->name() != "gravity") in_play += e->potential_energy(sim.state());
+  ASSERT_GT(in_play, 0.0);
+  double mass = 0;
+  for (double m : sim.state().soil.m) mass += m;
+  throw_along(sim, std::sqrt(2.0 * 3.0 * in_play / mass));  // slow (mm/s): no other guard is near
+  try {
+    for (int k = 0; k < 20; ++k) sim.step();
+    FAIL() << "no guard stop";
+  } catch (const RunAborted& e) {
+    EXPECT_NE(std::string(e.what()).find("guard 'energy growth'"), std::string::npos) << e.what();
+  }
+}
+
 // Every effect of the registry (what `sph effects` lists) has a row in the effects table.
 TEST(RunControl, EveryEffectIsDocumented) {
   std::ifstream in(std::string(SPH_SOURCE_DIR) + "/data/scenes/README.md");
