@@ -1,6 +1,7 @@
 // Time to solution (numbers only, never pass/fail): a whole run, as a user waits for it, with the
 // steps it took and its answer. One configuration per process (time_to_solution.sh runs them):
-//   bench_time_to_solution column     the granular column (scenes/granular_column.toml) to 0.8 s at 2 mm
+//   bench_time_to_solution column     the granular column (scenes/granular_column.toml) to 0.8 s at 2 mm;
+//                                     answer: the toe (1 % of the mass beyond it)
 //   bench_time_to_solution wall_0.5   the six-block wall at 0.5 cm (data/scenes/six_block_collapse_coarse.toml)
 //   bench_time_to_solution wall_0.25  the six-block wall at 0.25 cm (data/scenes/six_block_collapse.toml)
 // [--threads N] (default: OpenMP's), [--cfl X] (default: the scene's). Prints one JSON line.
@@ -18,6 +19,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -67,10 +69,14 @@ int main(int argc, char** argv) {
       sph::RunOptions opt;
       opt.progress = false;
       const auto s = sim.run(opt);
-      double front = 0;
-      for (const auto& x : sim.state().soil.x) front = std::max(front, x.x());
+      // The toe as validation/bar_collapse defines it: the x beyond which 1 % of the mass lies (the
+      // particles have one mass); the farthest single grain scatters by centimetres from run to run.
+      std::vector<double> x;
+      for (const auto& p : sim.state().soil.x) x.push_back(p.x());
+      const std::size_t k = x.size() - 1 - x.size() / 100;
+      std::nth_element(x.begin(), x.begin() + static_cast<long>(k), x.end());
       j.update({{"cfl", sim.scene().cfl}, {"steps", s["steps"]}, {"wall_s", s["wall_time_s"]},
-                {"front_m", front + 0.5 * sim.scene().soil_spacing}, {"particles", sim.state().soil.size()}});
+                {"front_m", x[k] + 0.5 * sim.scene().soil_spacing}, {"particles", sim.state().soil.size()}});
       if (s.contains("thread_governor")) j["thread_governor"] = s["thread_governor"];
     } else if (what == "wall_0.5" || what == "wall_0.25") {
       const std::string scene = std::string(SPH_DATA_DIR) + "/scenes/" +
