@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
   const std::vector<Subject> subjects{
       {"elastic_column", VV_CASE_ELASTIC_COLUMN, "", "L2 rel. error sigma_yy, 40/H", "-", 0.2, NAN, ""},
       {"elastic_column_period", VV_CASE_ELASTIC_COLUMN, "", "period rel. error, 40/H", "-", 0.2, NAN, ""},
-      {"bar_collapse", VV_CASE_BAR_COLLAPSE, "", "toe (1 % mass front) (2 mm)", "m", 0.6, 0.0123,
+      {"bar_collapse", VV_CASE_BAR_COLLAPSE, "", "toe (1 % mass front) (2 mm)", "m", 0.2, 0.0123,
        "|toe(2 mm) - grid-converged toe|, 0.3988 and 0.4111 m (three-grid GCI, validation/bar_collapse/README.md)"},
       {"six_block_collapse_coarse", VV_CASE_SIX_BLOCK, "--level coarse",
        "run-out of Block No. 1 (farthest block front) vs experiment", "m", 0.2, 0.0042,
