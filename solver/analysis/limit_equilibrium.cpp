@@ -93,7 +93,18 @@ double wedge_thrust(const WedgeProblem& pr, double rho, double* weight) {
   if (weight) *weight = w;
   // README eq. LE-2: the force triangle of W, R (at phi to the slip plane's normal) and P (at delta
   // to the normal of the plane at omega).
-  return w * std::sin(rho - pr.phi) / std::cos(rho - pr.phi - pr.delta + pr.omega);
+  const double psi = std::atan(pr.kh);
+  return w * std::sin(rho - pr.phi + psi) / (std::cos(psi) * std::cos(rho - pr.phi - pr.delta + pr.omega));
+}
+
+double mononobe_okabe_kae(double phi, double delta, double kh, double theta, double beta) {
+  const double psi = std::atan(kh);
+  require(kh >= 0 && psi < phi - beta, "kh = " + num(kh) + ": needs 0 <= atan(kh) < phi - beta (no active wedge beyond)");
+  const double root = std::sqrt(std::sin(delta + phi) * std::sin(phi - beta - psi) /
+                                (std::cos(delta + theta + psi) * std::cos(beta - theta)));
+  const double c = std::cos(theta);
+  return std::pow(std::cos(phi - theta - psi), 2) /
+         (std::cos(psi) * c * c * std::cos(delta + theta + psi) * std::pow(1 + root, 2));
 }
 
 WedgeResult trial_wedge(const WedgeProblem& pr) {
@@ -106,8 +117,9 @@ WedgeResult trial_wedge(const WedgeProblem& pr) {
   for (std::size_t i = 1; i < pr.back.size(); ++i)
     require(pr.back[i].y >= pr.back[i - 1].y, "the back must not descend");
 
+  require(pr.kh >= 0 && std::atan(pr.kh) < pr.phi, "kh = " + num(pr.kh) + ": needs 0 <= atan(kh) < phi");
   WedgeResult r;
-  r.rho_min = pr.phi;
+  r.rho_min = pr.phi - std::atan(pr.kh);  // P > 0 above it
   // The steepest admissible plane: it must pass on the soil side of every vertex of the back
   // (x <= x_vertex at the vertex's height), and the force triangle must stay closed,
   // rho - phi - delta + omega < pi/2.
@@ -189,6 +201,7 @@ WedgeProblem wall_wedge(const SegmentalWall& w, Idealisation idl, int j) {
   WedgeProblem p;
   p.phi = w.phi;
   p.unit_weight = w.soil_unit_weight;
+  p.kh = w.kh;
   switch (idl) {
     case Idealisation::battered_back:
       // The line through the heels (inner bottom corners) x = heel_x - setback y / h, from heel j
@@ -271,7 +284,9 @@ WallResult analyse_wall(const SegmentalWall& w, Idealisation idl) {
     c.mu = j == 0 ? w.mu_block_base : w.mu_block_block;
     // README eq. LE-5.
     const double normal = c.block_weight + c.soil_weight + c.force_down;
-    c.fs_sliding = normal > 0 ? c.mu * normal / c.force_out : 0.0;
+    // The inertial force of the part (blocks and the soil moving with them) outward (eq. LE-10).
+    const double out = c.force_out + w.kh * (c.block_weight + c.soil_weight);
+    c.fs_sliding = normal > 0 ? c.mu * normal / out : 0.0;
 
     // Moments about the toe (outer bottom corner of course j), README eq. LE-6: M = (x - x_t) F_y
     // - (y - y_t) F_x per component; > 0 turns the part into the soil (resisting), < 0 out of it.
@@ -279,10 +294,13 @@ WallResult analyse_wall(const SegmentalWall& w, Idealisation idl) {
     double mr = 0, mo = 0;
     auto add = [&](double m) { (m >= 0 ? mr : mo) += std::abs(m); };
     for (int k = j; k < n; ++k) {
+      const double yk = (k + 0.5) * h - yt;  // the course's centroid above the toe
       add((course_face_x(w, k) + w.block_width / 2 - xt) * (-block_w));
+      add(-yk * w.kh * block_w);
       if (soil_with_wall) {
         const double ws = w.soil_unit_weight * w.setback * (n - 1 - k) * h;
         add(((xv + course_face_x(w, k)) / 2 - xt) * (-ws));
+        add(-yk * w.kh * ws);
       }
       // Thrust increment in course k's band, at the centroid of a pressure linear in the depth z:
       // z_c = 2/3 (z1^3 - z2^3)/(z1^2 - z2^2), z1, z2 the depths of the band's bottom and top
@@ -349,6 +367,21 @@ double critical_courses(SegmentalWall w, Idealisation i, int max_courses) {
     if (analyse_wall(w, i).fs_sliding < 1) return n;
   }
   return std::numeric_limits<double>::quiet_NaN();
+}
+
+double critical_kh(SegmentalWall w, Idealisation idl) {
+  auto fs = [&](double kh) {
+    w.kh = kh;
+    return analyse_wall(w, idl).fs_sliding;
+  };
+  if (fs(0) < 1) return 0;
+  double lo = 0, hi = std::tan(w.phi) * (1 - 1e-9);
+  if (fs(hi) >= 1) return NAN;
+  while (hi - lo > 1e-6) {
+    const double mid = 0.5 * (lo + hi);
+    (fs(mid) >= 1 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
 }
 
 }  // namespace sph::analysis

@@ -27,6 +27,15 @@ double rankine_ka(double phi);
 // Radians. Throws InputError outside 0 < phi < pi/2, delta >= 0, 0 <= beta <= phi, phi < alpha < pi.
 double coulomb_ka(double phi, double delta, double alpha, double beta = 0);
 
+// Mononobe-Okabe's closed form (Okabe 1926, Mononobe & Matsuo 1929; Kramer 1996 eq. 11.9) of the
+// active thrust P = K_AE gamma H^2 / 2 with a horizontal seismic coefficient kh (no vertical one),
+// back at theta from the vertical (theta > 0: the back's foot lies under the soil, as Kramer
+// draws it), surface at beta, wall friction delta:
+//   K_AE = cos^2(phi - theta - psi) / ( cos psi cos^2 theta cos(delta + theta + psi)
+//          [1 + sqrt( sin(delta + phi) sin(phi - beta - psi) / (cos(delta + theta + psi) cos(beta - theta)) )]^2 ),
+// psi = atan kh. Radians. Throws InputError unless 0 <= psi < phi - beta.
+double mononobe_okabe_kae(double phi, double delta, double kh, double theta = 0, double beta = 0);
+
 struct Point2 {
   double x = 0, y = 0;
 };
@@ -47,6 +56,9 @@ struct WedgeProblem {
   double delta = 0;        // rad
   double omega = 0;        // rad
   double unit_weight = 0;  // N/m^3
+  // Pseudo-static seismic coefficient (Mononobe-Okabe): a horizontal inertial force kh W on the
+  // wedge, toward the wall (+x); 0 <= kh < tan(phi).
+  double kh = 0;
 };
 
 struct WedgeResult {
@@ -58,8 +70,10 @@ struct WedgeResult {
   int iterations = 0;    // of gsl_min_fminimizer_brent
 };
 
-// P(rho) = W(rho) sin(rho - phi) / cos(rho - phi - delta + omega), the closed force triangle of
-// weight, slip-plane reaction (at phi to its normal) and wall thrust (README eq. LE-2).
+// P(rho) = W(rho) sin(rho - phi + psi) / (cos psi cos(rho - phi - delta + omega)), psi = atan kh:
+// the closed force triangle of weight (with its inertial force kh W, the resultant W / cos psi at
+// psi from the vertical), slip-plane reaction (at phi to its normal) and wall thrust (README eqs
+// LE-2, LE-9); kh = 0 is Coulomb's static wedge.
 double wedge_thrust(const WedgeProblem& problem, double rho, double* weight = nullptr);
 
 // max over rho of wedge_thrust, by gsl_min_fminimizer_brent on -P bracketed by a coarse scan.
@@ -79,6 +93,9 @@ struct SegmentalWall {
   double phi = 0;                     // rad, soil friction angle
   double soil_unit_weight = 23e3;     // N/m^3 (paper)
   double mu_block_block = 0.62, mu_block_base = 0.60, mu_block_soil = 0.56;  // (paper)
+  // Pseudo-static seismic coefficient: the base accelerates toward the soil at kh g, so the wedge,
+  // the blocks and the soil moving with them feel kh times their weight outward (+x).
+  double kh = 0;
 };
 
 // The idealisations of the stepped back (README, "Idealisations").
@@ -142,6 +159,11 @@ double caught_soil_weight(const SegmentalWall& wall, int interface);
 // The critical number of courses: the smallest n with FS_sliding < 1 under an idealisation,
 // searched up to max_courses (NaN when none is found).
 double critical_courses(SegmentalWall wall, Idealisation idealisation, int max_courses = 60);
+
+// The seismic coefficient at which the wall starts to slide (the smallest minimum-over-interfaces
+// FS_sliding = 1), by bisection to 1e-6 in kh over [0, tan(phi)); 0 when it slides statically, NaN
+// when it holds up to tan(phi) (no active wedge beyond).
+double critical_kh(SegmentalWall wall, Idealisation idealisation);
 
 nlohmann::json wall_result_json(const WallResult& r);
 

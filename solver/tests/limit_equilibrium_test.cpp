@@ -87,6 +87,51 @@ TEST(LimitEquilibrium, TrialWedgeMatchesCoulombInclinedBack) {
   }
 }
 
+// Mononobe-Okabe: the trial wedge with a horizontal inertial force kh W (eq. LE-9, derived in
+// analysis/README.md from the rotated force triangle) against the closed form of Okabe (1926) as
+// Kramer (1996) prints it, which comes from the same wedge by a different route (the rotation of
+// Coulomb's closed form by psi); and at kh = 0 the closed form is Coulomb's.
+TEST(LimitEquilibrium, TrialWedgeMatchesMononobeOkabe) {
+  for (double theta : {-10.0, 0.0, 10.0})
+    EXPECT_NEAR(mononobe_okabe_kae(30 * deg, 20 * deg, 0.0, theta * deg), coulomb_ka(30 * deg, 20 * deg, (90 + theta) * deg),
+                1e-14)
+        << theta;
+  struct Case {
+    double phi, delta, omega, kh;
+  };
+  for (const Case c : {Case{30, 0, 0, 0.1}, Case{30, 20, 0, 0.2}, Case{35, 15, 10, 0.15}, Case{19.8, 11, 0, 0.05},
+                       Case{19.8, 19.8, std::atan(0.013 / 0.025) / deg, 0.1}}) {
+    const double H = 0.15, gamma = 23e3;
+    WedgeProblem p = straight_back(H, c.phi * deg, c.delta * deg, c.omega * deg, gamma);
+    p.kh = c.kh;
+    const WedgeResult r = trial_wedge(p);
+    const double kae = 2 * r.thrust / (gamma * H * H);
+    const double closed = mononobe_okabe_kae(c.phi * deg, c.delta * deg, c.kh, -c.omega * deg);
+    EXPECT_NEAR(kae, closed, kClosedFormTol * closed) << c.phi << " " << c.delta << " " << c.omega << " " << c.kh;
+    EXPECT_TRUE(r.interior);
+    // Shaking raises the thrust: K_AE > K_A.
+    EXPECT_GT(closed, coulomb_ka(c.phi * deg, c.delta * deg, (90 - c.omega) * deg));
+  }
+  EXPECT_THROW(mononobe_okabe_kae(20 * deg, 0, std::tan(21 * deg)), sph::InputError);
+}
+
+// The critical seismic coefficient of the paper's wall: FS_sliding = 1 there (the bisection's
+// 1e-6 in kh moves FS by ~1e-5), above 1 just below it and below 1 just above.
+TEST(LimitEquilibrium, CriticalSeismicCoefficient) {
+  for (Idealisation i : kIdealisations) {
+    SegmentalWall w = paper_wall(5);
+    const double kc = critical_kh(w, i);
+    ASSERT_TRUE(std::isfinite(kc)) << to_string(i);
+    ASSERT_GT(kc, 0.0) << to_string(i);
+    w.kh = kc;
+    EXPECT_NEAR(analyse_wall(w, i).fs_sliding, 1.0, 1e-4) << to_string(i);
+    w.kh = kc - 0.002;
+    EXPECT_GT(analyse_wall(w, i).fs_sliding, 1.0) << to_string(i);
+    w.kh = kc + 0.002;
+    EXPECT_LT(analyse_wall(w, i).fs_sliding, 1.0) << to_string(i);
+  }
+}
+
 TEST(LimitEquilibrium, SteppedWedgeAreaByHandAndByIntegration) {
   // Two courses, slip plane through the bottom heel at rho: the triangle (vertical through the
   // heel, plane, surface) less the overhang of course 1 (setback s by h), as long as the plane

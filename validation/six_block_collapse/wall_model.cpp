@@ -122,6 +122,10 @@ Result run(const std::string& scene_path, const Inputs& inputs, const Options& o
   auto table = scene_table(scene_path, inputs);
   if (opt.end_time > 0) (*table)["time"].as_table()->insert_or_assign("end", opt.end_time);
   if (!opt.contact_model.empty()) (*table)["contact"].as_table()->insert_or_assign("model", opt.contact_model);
+  if (!opt.base_motion.empty()) {
+    table->insert_or_assign("base_motion", toml::parse(std::string_view(opt.base_motion), std::string_view("base_motion")));
+    (*table)["effects"].as_array()->push_back("forces.base_motion");
+  }
   const int courses = opt.courses > 0 ? opt.courses : kCourses;
   if (courses != kCourses) set_courses(*table, courses);
   if (opt.spacing_scale != 1) {  // a refined level: every spacing scaled, the geometry unchanged
@@ -201,7 +205,7 @@ Result run(const std::string& scene_path, const Inputs& inputs, const Options& o
   // height) and the kinetic energy of soil and blocks below 1e-4 of its peak since the release.
   ro.stop_when = [&](const sph::Simulation& s) {
     r.at_rest = released && s.state().t > r.t_release + 0.2 && s.kinetic_energy() < 1e-4 * r.ke_peak;
-    return r.at_rest;
+    return r.at_rest && opt.stop_at_rest;
   };
   const auto start = std::chrono::steady_clock::now();
   try {

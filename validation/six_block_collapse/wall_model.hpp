@@ -34,6 +34,10 @@ struct Options {
   // (blocks 3.2 x 2.5 cm, set back 1.3 cm a course toward the soil) and the soil filled to the top
   // of course n (H = 2.5 n cm), stepped behind the wall as in the scene.
   int courses = 0;
+  // Base shaking: the body of a [base_motion] table (effect forces.base_motion, data/scenes/README.md)
+  // as TOML text; empty: none.
+  std::string base_motion;
+  bool stop_at_rest = true;  // false: run to end_time even when the wall is at rest (a shaking to come)
 };
 
 // A block's physical outline (the particle polygon grown by half its boundary spacing).
