@@ -3,8 +3,8 @@
 // geostatic phase and the release as in the validation case.
 //  1. Pseudo-static: the base accelerates toward the soil ever faster, a_g = -r tau (x), tau from
 //     kSettle after the release, r = kRate; every particle and block feels +m |a_g| outward. The
-//     coefficient at which the wall starts to slide (Block No. 1's front has moved kOnset since the
-//     ramp began) beside Mononobe-Okabe's critical coefficient from the limit-equilibrium module
+//     coefficient at which the wall starts to slide (Block No. 1's front has moved kOnset beyond
+//     where its creep before the ramp would have taken it) beside Mononobe-Okabe's critical coefficient from the limit-equilibrium module
 //     (analysis/limit_equilibrium.hpp, critical_kh) under each idealisation of the stepped back.
 //  2. A synthetic motion, "sine burst": 3 cycles at 4 Hz, 0.3 g peak toward the soil first, 1-cycle
 //     ramp; the blocks' final positions and turns.
@@ -26,10 +26,11 @@ using namespace sph;
 namespace {
 
 constexpr double kGn = 9.80665;  // m/s^2, the "g" of the base_motion records
-constexpr double kSettle = 0.3;  // s after the release: the standing wall's release transient is over (README)
+constexpr double kSettle = 1.0;  // s after the release: the standing wall creeps at < 0.5 mm/s by then (README)
 constexpr double kRate = 0.05;   // g per s: the ramp reaches 0.1 g in 2 s, 1000 times the wall's own period
 constexpr double kRampEnd = 4.0; // s of ramp (0.2 g)
-constexpr double kOnset = 0.001; // m: 40 times the blocks' settling motion under the ramp's first second
+constexpr double kOnset = 0.001; // m beyond the creep extrapolated from before the ramp
+constexpr double kCreepWindow = 0.2;  // s before the ramp over which the creep rate is measured
 
 // The series CSV of wall::run: t_after_release_s, kinetic, then front/y/angle per course.
 std::vector<std::vector<double>> read_series(const std::string& path) {
@@ -77,21 +78,28 @@ int main(int argc, char** argv) {
   ramp.base_motion = "motion = \"record\"\nfile = \"" + ramp_csv + "\"\nunits = \"g\"\nstart = " + std::to_string(t0) + "\n";
   const wall::Result rr = wall::run(scene, inputs, ramp);
   const auto series = read_series(ramp.series_csv);
-  double front0 = NAN, onset_kh = NAN;
+  // The creep before the ramp: a straight line through the front over kCreepWindow; the onset is the
+  // first sample kOnset beyond its extrapolation.
+  double ta = NAN, fa = NAN, tb = NAN, fb = NAN, onset_kh = NAN;
   for (const auto& row : series) {
     const double t = row[0] + t_release;
-    if (t < t0) continue;
-    if (std::isnan(front0)) front0 = row[2];
-    if (row[2] - front0 > kOnset) {
+    if (std::isnan(ta) && t >= t0 - kCreepWindow) ta = t, fa = row[2];
+    if (std::isnan(tb) && t >= t0) tb = t, fb = row[2];
+    if (std::isnan(tb)) continue;
+    const double creep = fb + (fb - fa) / (tb - ta) * (t - tb);
+    if (row[2] - creep > kOnset) {
       onset_kh = kRate * (t - t0);
       break;
     }
   }
-  std::printf("ramp: onset at kh = %.4f (run %s, %.0f s)\n", onset_kh, rr.completed ? "completed" : rr.diagnosis.c_str(),
-              rr.wall_s);
+  const double creep_rate = (fb - fa) / (tb - ta);
+  std::printf("ramp: creep %.3g m/s, onset at kh = %.4f (run %s, %.0f s)\n", creep_rate, onset_kh,
+              rr.completed ? "completed" : rr.diagnosis.c_str(), rr.wall_s);
+  std::fflush(stdout);
   res.series("ramp_series", ramp.series_csv);
   res.add({"ramp run completed", rr.completed ? 1.0 : 0.0, 1, 1, "-", "guards", Check::at_least});
-  res.add({"SPH: base acceleration at the onset of sliding (Block No. 1 moved 1 mm)", onset_kh, NAN, 0, "g",
+  res.add({"SPH: creep rate of Block No. 1 before the ramp", creep_rate, NAN, 0, "m/s", "measured", Check::info});
+  res.add({"SPH: base acceleration at the onset of sliding (Block No. 1 1 mm beyond its creep)", onset_kh, NAN, 0, "g",
            "measured (demonstration)", Check::info});
   res.add({"SPH: Block No. 1 displacement at the end of the ramp (0.2 g)", rr.final.at(0).front - rr.initial.at(0).front,
            NAN, 0, "m", "measured", Check::info});
@@ -99,6 +107,7 @@ int main(int argc, char** argv) {
   for (analysis::Idealisation i : analysis::kIdealisations) {
     const double kc = analysis::critical_kh(w, i);
     std::printf("  Mononobe-Okabe critical kh (%s): %.4f\n", analysis::to_string(i), kc);
+    std::fflush(stdout);
     res.add({std::string("Mononobe-Okabe critical kh, ") + analysis::to_string(i), kc, NAN, 0, "g",
              "analysis/limit_equilibrium.hpp (critical_kh)", Check::info});
   }
@@ -106,7 +115,7 @@ int main(int argc, char** argv) {
   // 2. The synthetic sine burst.
   wall::Options burst;
   burst.series_csv = res.file("burst_series.csv");
-  burst.end_time = t0 + 0.75 + 1.0;
+  burst.end_time = t0 + 0.75 + 1.0;  // 3 cycles at 4 Hz, then 1 s to come to rest
   burst.stop_at_rest = false;
   burst.base_motion = "motion = \"harmonic\"\namplitude = [" + std::to_string(-0.3 * kGn) +
                       ", 0.0]\nfrequency = 4.0\ncycles = 3\nramp_cycles = 1\nstart = " + std::to_string(t0) + "\n";
