@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -158,6 +159,24 @@ TEST(RunControl, EnergyFromNowhereStopsTheRunWithTheEnergyGuard) {
     FAIL() << "no guard stop";
   } catch (const RunAborted& e) {
     EXPECT_NE(std::string(e.what()).find("guard 'energy growth'"), std::string::npos) << e.what();
+  }
+}
+
+// Non-finite guard: a NaN in one particle's stress (what an overflow in a constitutive update
+// produces) stops the run at the next step with the guard's diagnosis, before it spreads through
+// the SPH sums into positions (a NaN position compares as inside the domain, so the domain guard
+// cannot stand in for it). Another guard stopping it instead, or none, is a failure.
+TEST(RunControl, NonFiniteStressStopsTheRunWithTheNonFiniteGuard) {
+  Simulation sim(parse_scene(scene("[time]\nend = 1.0", ""), "nan.toml"));
+  for (int k = 0; k < 5; ++k) sim.step();
+  sim.state().soil.s[7].xx = std::numeric_limits<double>::quiet_NaN();
+  try {
+    for (int k = 0; k < 20; ++k) sim.step();
+    FAIL() << "no guard stop";
+  } catch (const RunAborted& e) {
+    EXPECT_NE(std::string(e.what()).find("guard 'non-finite'"), std::string::npos) << e.what();
+  } catch (const std::exception& e) {
+    FAIL() << "stopped by something else: " << e.what();
   }
 }
 
