@@ -105,21 +105,36 @@ std::vector<BodySpec> read_bodies(const Scene& scene) {
     if ((b.wall || b.release_time >= 0) && (b.velocity.norm() > 0 || b.angular_velocity != 0))
       k.fail(k.has("velocity") ? "velocity" : "angular_velocity",
              "a fixed or held body (fixed = true or release_time) starts at rest");
-    if (k.has("prescribed_velocity")) {
-      if (b.wall) k.fail("prescribed_velocity", "given for a fixed body: a wall never moves (drop fixed = true)");
+    const bool shaking = k.has("prescribed_acceleration");
+    if (k.has("prescribed_velocity") || shaking) {
+      const char* key = shaking ? "prescribed_acceleration" : "prescribed_velocity";
+      if (shaking && k.has("prescribed_velocity"))
+        k.fail("prescribed_acceleration", "given with prescribed_velocity: a body has one prescribed motion");
+      if (b.wall) k.fail(key, "given for a fixed body: a wall never moves (drop fixed = true)");
       if (b.release_time >= 0)
-        k.fail("prescribed_velocity", "given with release_time: a prescribed body's motion is set, not released "
-                                      "(use prescribed_from for the time it starts)");
+        k.fail(key, "given with release_time: a prescribed body's motion is set, not released "
+                    "(use prescribed_from for the time it starts)");
       if (k.has("velocity") || k.has("angular_velocity"))
         k.fail(k.has("velocity") ? "velocity" : "angular_velocity",
-               "given with prescribed_velocity: a prescribed body starts at rest and then moves at prescribed_velocity");
+               "given with a prescribed motion: a prescribed body starts at rest and then moves as prescribed");
       b.prescribed = true;
-      b.prescribed_velocity = k.vec2("prescribed_velocity", "m/s");
       b.prescribed_from = k.number("prescribed_from", "s", Range::non_negative(), 0.0);
-      b.prescribed_ramp = k.number("prescribed_ramp", "s", Range::non_negative(), 0.0);
+      if (shaking) {
+        if (k.has("prescribed_ramp")) k.fail("prescribed_ramp", "given with prescribed_acceleration (a shaking starts from rest)");
+        b.prescribed_acceleration = k.vec2("prescribed_acceleration", "m/s^2");
+        b.prescribed_frequency = k.number("prescribed_frequency", "Hz", Range::positive());
+        if (!k.has("prescribed_cycles"))
+          k.fail("prescribed_cycles", "required with prescribed_acceleration: whole cycles, >= 1");
+        b.prescribed_cycles = k.integer("prescribed_cycles", {1, 1000000}, 1);
+      } else {
+        for (const char* other : {"prescribed_frequency", "prescribed_cycles"})
+          if (k.has(other)) k.fail(other, "given without prescribed_acceleration");
+        b.prescribed_velocity = k.vec2("prescribed_velocity", "m/s");
+        b.prescribed_ramp = k.number("prescribed_ramp", "s", Range::non_negative(), 0.0);
+      }
     } else {
-      for (const char* key : {"prescribed_from", "prescribed_ramp"})
-        if (k.has(key)) k.fail(key, "given without prescribed_velocity");
+      for (const char* key : {"prescribed_from", "prescribed_ramp", "prescribed_frequency", "prescribed_cycles"})
+        if (k.has(key)) k.fail(key, "given without prescribed_velocity or prescribed_acceleration");
     }
     k.finish();
     out.push_back(std::move(b));

@@ -28,6 +28,11 @@ struct BodySpec {
   Vec2 prescribed_velocity = Vec2::Zero();
   double prescribed_from = 0;  // s
   double prescribed_ramp = 0;  // s, the velocity rises linearly from 0 over this time
+  // Or a prescribed shaking from rest: acceleration A sin(2 pi f tau), tau = t - prescribed_from,
+  // for prescribed_cycles cycles (a moving base, to cross-check forces.base_motion's frame).
+  Vec2 prescribed_acceleration = Vec2::Zero();  // m/s^2, A
+  double prescribed_frequency = 0;              // Hz, f (> 0 marks the shaking)
+  int prescribed_cycles = 0;
   bool block() const { return !wall; }
 };
 

@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "rigid/geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -58,6 +59,9 @@ void RigidBodiesEffect::initialise(State& s) {
     b.prescribed_velocity = spec.prescribed_velocity;
     b.prescribed_from = spec.prescribed_from;
     b.prescribed_ramp = spec.prescribed_ramp;
+    b.prescribed_acceleration = spec.prescribed_acceleration;
+    b.prescribed_frequency = spec.prescribed_frequency;
+    b.prescribed_cycles = spec.prescribed_cycles;
     if (spec.release_time >= 0) b.release_time = spec.release_time;
     std::vector<Vec2> local;
     if (spec.disc_diameter > 0) {
@@ -86,6 +90,10 @@ void RigidBodiesEffect::initialise(State& s) {
   r.particles.v.assign(n, Vec2::Zero());
   r.particles.f.assign(n, Vec2::Zero());
   place_particles(r);
+}
+
+bool RigidBodiesEffect::adds_energy() const {
+  return std::any_of(specs_.begin(), specs_.end(), [](const BodySpec& b) { return b.prescribed_frequency > 0; });
 }
 
 void RigidBodiesEffect::place_particles(RigidBodies& r) {

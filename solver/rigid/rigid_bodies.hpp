@@ -17,6 +17,9 @@ class RigidBodiesEffect : public Effect {
  public:
   explicit RigidBodiesEffect(const Scene& scene);
   std::string name() const override { return "rigid_bodies"; }
+  // A body shaken by a prescribed acceleration does work on what it carries: the energy guard
+  // cannot judge such a run (as with forces.base_motion).
+  bool adds_energy() const override;
   void initialise(State& s) override;
   // Called by the time loop (run/simulation.cpp), not through the generic hooks, because the bodies
   // are sub-cycled: begin_step fixes which bodies move in this step (a held body takes part in a

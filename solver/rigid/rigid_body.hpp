@@ -3,7 +3,10 @@
 // Bodies exist only in scenes that name the rigid_bodies effect.
 #include "core/particles.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -28,10 +31,20 @@ struct RigidBody {
   bool prescribed = false;
   Vec2 prescribed_velocity = Vec2::Zero();
   double prescribed_from = 0, prescribed_ramp = 0;
+  // Or shaking from rest: a = A sin(w tau) for the given cycles, so v = A (1 - cos w tau) / w
+  // (zero again after whole cycles).
+  Vec2 prescribed_acceleration = Vec2::Zero();
+  double prescribed_frequency = 0;
+  int prescribed_cycles = 0;
   // Eq. 18: the velocity of the body's material point at offset r from its centre, v + Omega x r.
   Vec2 velocity_at_offset(const Vec2& r) const { return vel + omega * Vec2(-r.y(), r.x()); }
   Vec2 prescribed_velocity_at(double t) const {
     if (t < prescribed_from) return Vec2::Zero();
+    if (prescribed_frequency > 0) {
+      const double w = 2 * std::numbers::pi * prescribed_frequency;
+      const double tau = std::min(t - prescribed_from, prescribed_cycles / prescribed_frequency);
+      return ((1 - std::cos(w * tau)) / w) * prescribed_acceleration;
+    }
     if (t >= prescribed_from + prescribed_ramp) return prescribed_velocity;
     return ((t - prescribed_from) / prescribed_ramp) * prescribed_velocity;
   }

@@ -155,6 +155,26 @@ TEST(RigidBody, PrescribedRampIsLinear) {
   EXPECT_NEAR(b.com.y(), -0.3 * (sim.state().t - 0.02 - 0.02), 0.3 * 2e-4);
 }
 
+// A shaken body (prescribed_acceleration) follows x = A (tau - sin(w tau) / w) / w from rest for
+// its cycles and then stands still. The drift is integrated with the velocity of each kick, so its
+// position carries an O(dt) error: A dt tau / 2 ~ 2e-6 m here; 1e-5 m bounds it.
+TEST(RigidBody, PrescribedShakingFollowsItsAcceleration) {
+  Simulation sim(parse_scene(scene_text("[[bodies]]\nmaterial = \"alu\"\nboundary_spacing = 0.01\n"
+                                        "prescribed_acceleration = [2.0, 0.0]\nprescribed_frequency = 5.0\n"
+                                        "prescribed_cycles = 2\nprescribed_from = 0.01\n"
+                                        "rectangle = {centre = [0.0, 0.0], width = 0.1, height = 0.1}\n"),
+                             "shake.toml"));
+  const RigidBody& b = sim.state().rigid.bodies[0];
+  const double A = 2.0, w = 2 * std::numbers::pi * 5.0;
+  auto x_of = [&](double tau) { return A * (tau - std::sin(w * tau) / w) / w; };
+  while (sim.state().t < 0.01 + 0.13 - 1e-9) sim.step();
+  EXPECT_NEAR(b.com.x(), x_of(sim.state().t - 0.01), 1e-5);
+  EXPECT_EQ(b.omega, 0.0);
+  while (sim.state().t < 0.6 - 1e-9) sim.step();  // after the 2 cycles (0.4 s): at rest, moved x_of(0.4)
+  EXPECT_NEAR(b.vel.x(), 0.0, 1e-12);
+  EXPECT_NEAR(b.com.x(), x_of(0.4), 1e-5);
+}
+
 // A free block thrown at a prescribed body at rest bounces off it; the prescribed body does not
 // move (infinite mass in contacts) but the contact force on it is summed in its force, so a load on
 // it can be read.
@@ -199,7 +219,14 @@ TEST(RigidBody, BadInput) {
   const std::string box = "[[bodies]]\nmaterial = \"alu\"\nboundary_spacing = 0.01\n"
                           "rectangle = {centre = [0.0, 0.0], width = 0.1, height = 0.1}\n";
   fails(scene_text(box + "fixed = true\nprescribed_velocity = [0.1, 0.0]\n"), "a wall never moves");
-  fails(scene_text(box + "velocity = [0.1, 0.0]\nprescribed_velocity = [0.1, 0.0]\n"), "given with prescribed_velocity");
+  fails(scene_text(box + "velocity = [0.1, 0.0]\nprescribed_velocity = [0.1, 0.0]\n"), "given with a prescribed motion");
+  const std::string shake = "prescribed_acceleration = [1.0, 0.0]\nprescribed_frequency = 4.0\n";
+  fails(scene_text(box + shake), "prescribed_cycles'");
+  fails(scene_text(box + shake + "prescribed_cycles = 0\n"), "prescribed_cycles'");
+  fails(scene_text(box + "prescribed_acceleration = [1.0, 0.0]\nprescribed_cycles = 2\n"), "prescribed_frequency'");
+  fails(scene_text(box + shake + "prescribed_cycles = 2\nprescribed_velocity = [0.1, 0.0]\n"), "one prescribed motion");
+  fails(scene_text(box + shake + "prescribed_cycles = 2\nprescribed_ramp = 0.1\n"), "prescribed_ramp'");
+  fails(scene_text(box + "prescribed_frequency = 4.0\n"), "without prescribed_velocity or prescribed_acceleration");
   fails(scene_text(box + "release_time = 0.1\nprescribed_velocity = [0.1, 0.0]\n"), "given with release_time");
   fails(scene_text(box + "prescribed_from = 0.1\n"), "without prescribed_velocity");
   fails(scene_text(box + "prescribed_ramp = 0.1\n"), "without prescribed_velocity");

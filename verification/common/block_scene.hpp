@@ -34,6 +34,9 @@ struct BlockScene {
   // along the plane): g = 9.81 (sin slope, -cos slope).
   double slope_deg = 0;
   std::string base_motion;        // the [base_motion] table's keys; empty: the base does not shake
+  // The base body's prescribed motion keys (prescribed_acceleration, ...) instead of fixed = true:
+  // the base itself moves (the cross-check of base_motion's frame); its contact is then block-block.
+  std::string base_prescribed;
 
   std::string toml() const {
     std::ostringstream o;
@@ -43,10 +46,12 @@ struct BlockScene {
         << "\npoisson_ratio = " << m.poisson << "\n";
     };
     const double slope = slope_deg * std::numbers::pi / 180;
-    o << "effects = [\"gravity\", \"rigid_bodies\", \"contact.block_wall\", "
-      << (blocks.size() > 1 ? "\"contact.block_block\", " : "") << "\"friction\""
+    const bool moving_base = !base_prescribed.empty();
+    const double margin = moving_base ? 0.5 : 0.1;  // m; a shaken base drifts (v = A (1 - cos w t) / w >= 0)
+    o << "effects = [\"gravity\", \"rigid_bodies\", " << (moving_base ? "" : "\"contact.block_wall\", ")
+      << (blocks.size() > 1 || moving_base ? "\"contact.block_block\", " : "") << "\"friction\""
       << (base_motion.empty() ? "" : ", \"forces.base_motion\"") << "]\n"
-      << "[domain]\nmin = [" << base_min_x - 0.1 << ", -0.1]\nmax = [" << base_max_x + 0.1 << ", 0.5]\n"
+      << "[domain]\nmin = [" << base_min_x - margin << ", -0.1]\nmax = [" << base_max_x + margin << ", 0.5]\n"
       << "[time]\nend = " << end << "\n[output]\nvtk = false\n[gravity]\nacceleration = ["
       << 9.81 * std::sin(slope) << ", " << -9.81 * std::cos(slope) << "]\n";
     if (!base_motion.empty()) o << "[base_motion]\n" << base_motion;
@@ -55,7 +60,8 @@ struct BlockScene {
     o << "[contact]\ndamping_ratio = " << damping_ratio << "\nmodel = \"" << model << "\"\n"
       << "[friction]\npairs = [{a = \"block\", b = \"base\", mu = " << mu_base << "}"
       << (blocks.size() > 1 ? ", {a = \"block\", b = \"block\", mu = " + std::to_string(mu_block) + "}" : std::string())
-      << "]\n[[bodies]]\nname = \"base\"\nmaterial = \"base\"\nfixed = true\nboundary_spacing = " << base_spacing
+      << "]\n[[bodies]]\nname = \"base\"\nmaterial = \"base\"\n" << (moving_base ? base_prescribed : "fixed = true\n")
+      << "boundary_spacing = " << base_spacing
       << "\nrectangle = {min = [" << base_min_x << ", -0.02], max = [" << base_max_x << ", 0.0]}\n";
     for (std::size_t k = 0; k < blocks.size(); ++k) {
       const BlockSpec& b = blocks[k];

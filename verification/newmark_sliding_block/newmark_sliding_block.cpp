@@ -47,7 +47,10 @@ struct Comparison {
   nlohmann::json seconds;
 };
 
-Comparison run(const Motion& m, const std::string& model, const vv::BlockMaterial& block) {
+// moving_base: the same shaking as the base itself moving (its body prescribed with the
+// acceleration a_g), no base_motion effect, the displacement taken relative to the moving base: the
+// cross-check of the base frame's inertial force.
+Comparison run(const Motion& m, const std::string& model, const vv::BlockMaterial& block, bool moving_base = false) {
   vv::BlockScene sc;
   sc.model = model;
   sc.block = block;
@@ -60,17 +63,27 @@ Comparison run(const Motion& m, const std::string& model, const vv::BlockMateria
   std::snprintf(bm, sizeof bm, "motion = \"harmonic\"\namplitude = [%.17g, 0.0]\nfrequency = %.17g\nstart = %.17g\ncycles = %d\n",
                 m.amplitude, m.frequency, kSettle, m.cycles);
   sc.base_motion = bm;
-  const Scene scene = parse_scene(sc.toml(), "newmark_sliding_block");
-  const BaseAcceleration a_g(scene);
-  Simulation sim(scene);
+  const BaseAcceleration a_g(parse_scene(sc.toml(), "newmark_sliding_block"));
+  if (moving_base) {
+    char pm[200];
+    std::snprintf(pm, sizeof pm,
+                  "prescribed_acceleration = [%.17g, 0.0]\nprescribed_frequency = %.17g\nprescribed_cycles = %d\n"
+                  "prescribed_from = %.17g\n",
+                  m.amplitude, m.frequency, m.cycles, kSettle);
+    sc.base_motion.clear();
+    sc.base_prescribed = pm;
+  }
+  Simulation sim(parse_scene(sc.toml(), "newmark_sliding_block"));
+  const RigidBody& base = sim.state().rigid.bodies[0];
   const RigidBody& b = sim.state().rigid.bodies[1];
-  double x0 = b.com.x();
+  double x0 = b.com.x() - base.com.x();
   Comparison c;
   RunOptions opt;
   opt.probe = [&](const Simulation& s) {
-    if (s.state().t <= kSettle) x0 = b.com.x();  // the settled position: u = 0 when the base starts
+    const double rel = b.com.x() - base.com.x();
+    if (s.state().t <= kSettle) x0 = rel;  // the settled position: u = 0 when the base starts
     c.t.push_back(s.state().t);
-    c.u.push_back(b.com.x() - x0);
+    c.u.push_back(rel - x0);
   };
   const auto sum = sim.run(opt);
   c.wall_s = sum["wall_time_s"];
@@ -186,6 +199,25 @@ int main(int argc, char** argv) {
     // stretch of its tangential spring. 0.1 mm is 0.2 % of the ratchet's 4.6 cm slip: a tenth of
     // the 2 % the displacements are held to.
     res.add({"uphill travel on the 10 deg slope" + sfx, uphill_on_slope, 0, 1e-4, "m", src, Check::at_most});
+  }
+  // The two descriptions of a shaken rigid base: the base frame's inertial force (every run above)
+  // and the base body itself moving with a_g (prescribed_acceleration), on the flat base at 4 Hz.
+  {
+    const Motion m = motions[1];
+    const Comparison frame = run(m, "surface", soft);
+    const Comparison moving = run(m, "surface", soft, true);
+    double worst = 0;
+    const std::size_t n = std::min(frame.u.size(), moving.u.size());
+    for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, std::abs(frame.u[i] - moving.u[i]));
+    std::printf("  moving base vs base frame (%s): permanent %.6f against %.6f m, worst history difference %.3g m (%.3f %% of peak)\n",
+                m.label().c_str(), moving.permanent, frame.permanent, worst, 100 * worst / frame.peak);
+    // Both are this solver's solution of one problem; what separates them is the contact seeing a
+    // moving base (its particles' velocities, the neighbour list) and the base's drift integrated
+    // at the kicks (O(dt) in its position): far below the 2 % each holds against Newmark.
+    res.add({"moving base vs base frame: worst history difference / peak (flat, 4 Hz)", worst / frame.peak, 0, 0.02, "-",
+             "the same run with forces.base_motion (the base frame)", Check::at_most});
+    res.add({"moving base: permanent displacement (flat, 4 Hz)", moving.permanent, frame.permanent, 0, "m",
+             "the base-frame run", Check::info});
   }
   tab.close();
   res.series("newmark", res.file("newmark.csv"));
