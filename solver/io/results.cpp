@@ -119,6 +119,12 @@ int CaseResults::write() {
   return 0;
 }
 
+double metric_value(const nlohmann::json& results, const std::string& name) {
+  for (const auto& m : results.at("metrics"))
+    if (m.at("name") == name && m.at("value").is_number()) return m.at("value").get<double>();
+  return NAN;
+}
+
 std::string format_number(double value, const char* format) {
   char b[64];
   std::snprintf(b, sizeof b, format, value);

@@ -67,6 +67,10 @@ class CaseResults {
 
 const char* to_string(Check c);
 
+// The value of metric `name` in a results file as CaseResults::write stores it; NaN when the
+// metric is absent or has no value (a study reading its points back).
+double metric_value(const nlohmann::json& results, const std::string& name);
+
 // One number as text with a printf format (a cell of a review table, a note).
 std::string format_number(double value, const char* format);
 

@@ -118,19 +118,19 @@ std::vector<BodySpec> read_bodies(const Scene& scene) {
         k.fail(k.has("velocity") ? "velocity" : "angular_velocity",
                "given with a prescribed motion: a prescribed body starts at rest and then moves as prescribed");
       b.prescribed = true;
-      b.prescribed_from = k.number("prescribed_from", "s", Range::non_negative(), 0.0);
+      b.motion.from = k.number("prescribed_from", "s", Range::non_negative(), 0.0);
       if (shaking) {
         if (k.has("prescribed_ramp")) k.fail("prescribed_ramp", "given with prescribed_acceleration (a shaking starts from rest)");
-        b.prescribed_acceleration = k.vec2("prescribed_acceleration", "m/s^2");
-        b.prescribed_frequency = k.number("prescribed_frequency", "Hz", Range::positive());
+        b.motion.acceleration = k.vec2("prescribed_acceleration", "m/s^2");
+        b.motion.frequency = k.number("prescribed_frequency", "Hz", Range::positive());
         if (!k.has("prescribed_cycles"))
           k.fail("prescribed_cycles", "required with prescribed_acceleration: whole cycles, >= 1");
-        b.prescribed_cycles = k.integer("prescribed_cycles", {1, 1000000}, 1);
+        b.motion.cycles = k.integer("prescribed_cycles", {1, 1000000}, 1);
       } else {
         for (const char* other : {"prescribed_frequency", "prescribed_cycles"})
           if (k.has(other)) k.fail(other, "given without prescribed_acceleration");
-        b.prescribed_velocity = k.vec2("prescribed_velocity", "m/s");
-        b.prescribed_ramp = k.number("prescribed_ramp", "s", Range::non_negative(), 0.0);
+        b.motion.velocity = k.vec2("prescribed_velocity", "m/s");
+        b.motion.ramp = k.number("prescribed_ramp", "s", Range::non_negative(), 0.0);
       }
     } else {
       for (const char* key : {"prescribed_from", "prescribed_ramp", "prescribed_frequency", "prescribed_cycles"})

@@ -3,6 +3,7 @@
 // free. Read by the rigid_bodies effect (to build the bodies) and by the contact effects (to know
 // which pairs of materials can touch before anything runs).
 #include "core/particles.hpp"
+#include "rigid/prescribed_motion.hpp"
 #include "scene/scene.hpp"
 
 #include <string>
@@ -22,17 +23,9 @@ struct BodySpec {
   double release_time = -1;   // s; >= 0: held fixed until then
   Vec2 velocity = Vec2::Zero();
   double angular_velocity = 0;
-  // A body driven at a set velocity (a wall translated away from the soil): at rest before
-  // prescribed_from, then prescribed_velocity whatever the forces on it; infinite mass in contacts.
+  // A body whose motion is set (rigid/prescribed_motion.hpp); infinite mass in contacts.
   bool prescribed = false;
-  Vec2 prescribed_velocity = Vec2::Zero();
-  double prescribed_from = 0;  // s
-  double prescribed_ramp = 0;  // s, the velocity rises linearly from 0 over this time
-  // Or a prescribed shaking from rest: acceleration A sin(2 pi f tau), tau = t - prescribed_from,
-  // for prescribed_cycles cycles (a moving base, to cross-check forces.base_motion's frame).
-  Vec2 prescribed_acceleration = Vec2::Zero();  // m/s^2, A
-  double prescribed_frequency = 0;              // Hz, f (> 0 marks the shaking)
-  int prescribed_cycles = 0;
+  PrescribedMotion motion;
   bool block() const { return !wall; }
 };
 

@@ -56,12 +56,7 @@ void RigidBodiesEffect::initialise(State& s) {
     b.outline = spec.outline;
     b.fixed = spec.wall || spec.release_time >= 0;
     b.prescribed = spec.prescribed;
-    b.prescribed_velocity = spec.prescribed_velocity;
-    b.prescribed_from = spec.prescribed_from;
-    b.prescribed_ramp = spec.prescribed_ramp;
-    b.prescribed_acceleration = spec.prescribed_acceleration;
-    b.prescribed_frequency = spec.prescribed_frequency;
-    b.prescribed_cycles = spec.prescribed_cycles;
+    b.motion = spec.motion;
     if (spec.release_time >= 0) b.release_time = spec.release_time;
     std::vector<Vec2> local;
     if (spec.disc_diameter > 0) {
@@ -93,7 +88,7 @@ void RigidBodiesEffect::initialise(State& s) {
 }
 
 bool RigidBodiesEffect::adds_energy() const {
-  return std::any_of(specs_.begin(), specs_.end(), [](const BodySpec& b) { return b.prescribed_frequency > 0; });
+  return std::any_of(specs_.begin(), specs_.end(), [](const BodySpec& b) { return b.motion.shaking(); });
 }
 
 void RigidBodiesEffect::place_particles(RigidBodies& r) {
@@ -124,7 +119,7 @@ void RigidBodiesEffect::kick_bodies(State& s, double half_dt, bool fast_forces) 
     RigidBody& b = bodies[i];
     if (b.prescribed) {
       // Set, not integrated: the velocity of the drift that follows this kick.
-      b.vel = b.prescribed_velocity_at(s.t);
+      b.vel = b.motion.velocity_at(s.t);
       b.omega = 0;
       place_particles(s.rigid, i);
       continue;

@@ -2,11 +2,9 @@
 // Rigid blocks (paper sect. 2.2) and the boundary particles that carry their contacts.
 // Bodies exist only in scenes that name the rigid_bodies effect.
 #include "core/particles.hpp"
+#include "rigid/prescribed_motion.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <limits>
-#include <numbers>
 #include <string>
 #include <vector>
 
@@ -24,30 +22,13 @@ struct RigidBody {
   double torque_fast = 0;
   bool fixed = false;            // walls and held bodies do not move
   double release_time = std::numeric_limits<double>::infinity();  // a held body moves from this time on
-  // Prescribed motion: at rest before prescribed_from, then prescribed_velocity (no rotation),
-  // reached linearly over prescribed_ramp (a smooth start excites no stress wave in soil);
-  // contact forces still add to force and torque (the thrust on the wall is read from there) but
-  // never move it, so contacts treat it as infinitely heavy, like a wall.
+  // Prescribed motion (rigid/prescribed_motion.hpp): contact forces still add to force and torque
+  // (the thrust on the wall is read from there) but never move it, so contacts treat it as
+  // infinitely heavy, like a wall.
   bool prescribed = false;
-  Vec2 prescribed_velocity = Vec2::Zero();
-  double prescribed_from = 0, prescribed_ramp = 0;
-  // Or shaking from rest: a = A sin(w tau) for the given cycles, so v = A (1 - cos w tau) / w
-  // (zero again after whole cycles).
-  Vec2 prescribed_acceleration = Vec2::Zero();
-  double prescribed_frequency = 0;
-  int prescribed_cycles = 0;
+  PrescribedMotion motion;
   // Eq. 18: the velocity of the body's material point at offset r from its centre, v + Omega x r.
   Vec2 velocity_at_offset(const Vec2& r) const { return vel + omega * Vec2(-r.y(), r.x()); }
-  Vec2 prescribed_velocity_at(double t) const {
-    if (t < prescribed_from) return Vec2::Zero();
-    if (prescribed_frequency > 0) {
-      const double w = 2 * std::numbers::pi * prescribed_frequency;
-      const double tau = std::min(t - prescribed_from, prescribed_cycles / prescribed_frequency);
-      return ((1 - std::cos(w * tau)) / w) * prescribed_acceleration;
-    }
-    if (t >= prescribed_from + prescribed_ramp) return prescribed_velocity;
-    return ((t - prescribed_from) / prescribed_ramp) * prescribed_velocity;
-  }
   std::vector<Vec2> outline;     // polygon vertices relative to com in the body frame
   double disc_radius = 0;        // > 0 for a disc (its outline is then a polygon for pictures only)
   std::size_t first = 0, count = 0;  // its boundary particles

@@ -477,11 +477,11 @@ nlohmann::json Simulation::run(const RunOptions& opt) {
       output();
       next_frame = state_.t + cadence;
     }
-    // Stop within half a step of the end time rather than overshoot by a full one.
     struct ReleaseThreads {
       const ThreadGovernor& g;
       ~ReleaseThreads() { g.release(); }
     } release_threads{governor_};
+    // Stop within half a step of the end time rather than overshoot by a full one.
     while (state_.t + 0.5 * state_.dt < end) {
       governor_.before_step();
       const auto s0 = std::chrono::steady_clock::now();

@@ -43,10 +43,7 @@ std::optional<nlohmann::json> load(const std::string& dir, const std::string& na
 
 // The metric's value in a case's results; NaN when the case or the metric is absent.
 double metric(const std::optional<nlohmann::json>& j, const std::string& name) {
-  if (j)
-    for (const auto& m : j->at("metrics"))
-      if (m.at("name") == name && m.at("value").is_number()) return m.at("value").get<double>();
-  return NAN;
+  return j ? metric_value(*j, name) : NAN;
 }
 
 }  // namespace

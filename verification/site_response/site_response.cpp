@@ -12,6 +12,7 @@
 
 #include <gsl/gsl_multifit.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -186,7 +187,8 @@ int main(int argc, char** argv) {
              "1D shear-wave solution with damping (its peak)", Check::relative});
     res.add({"peak amplification" + l, amp_peak, amp_ref, 2 * h_over_H, "-", "1D shear-wave solution with damping",
              Check::relative});
-    res.add({"amplification at f0 (grid point)" + l, pts[6].measured, pts[6].reference, 0, "-",
+    const Point& at_f0 = pts[std::find(ratios.begin(), ratios.end(), 1.0) - ratios.begin()];
+    res.add({"amplification at f0 (grid point)" + l, at_f0.measured, at_f0.reference, 0, "-",
              "1D shear-wave solution with damping", Check::info});
     res.add({"amplification at 0.5 f0" + l, pts[0].measured, pts[0].reference, 0, "-", "1D solution", Check::info});
     res.add({"amplification at 2 f0" + l, pts.back().measured, pts.back().reference, 0, "-", "1D solution", Check::info});

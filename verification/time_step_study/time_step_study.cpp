@@ -6,7 +6,7 @@
 //                      cfl is the step actually taken (steps at 0.1 / steps), where the case counts them
 //   time error(cfl)  = |b| cfl^p
 //   spatial error    = the case's own estimate at the default resolution (README.md here)
-//   scatter          = the fit's residual, or |m(0.2) - m(0.2 x 1.001)| if larger: a 0.1 % change of
+//   scatter          = the fit's residual, or |m(c) - m(1.001 c)| at the scene's cfl c if larger: a 0.1 % change of
 //                      the step moves a smooth metric by 0.1 % of its time error; what moves beyond
 //                      that is the run's sensitivity to round-off (a granular flow), which no step removes
 // Requirement: at the cfl of the case's scene the time error stays within kFraction of the spatial
@@ -74,12 +74,6 @@ std::optional<nlohmann::json> run_point(const Subject& s, double cfl, const std:
   return nlohmann::json::parse(in);
 }
 
-double metric(const nlohmann::json& j, const std::string& name) {
-  for (const auto& m : j.at("metrics"))
-    if (m.at("name") == name && m.at("value").is_number()) return m.at("value").get<double>();
-  return NAN;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -108,12 +102,13 @@ int main(int argc, char** argv) {
       const auto key = std::make_pair(s.program + s.args, kCfl[k]);
       if (!cache.count(key)) cache[key] = run_point(s, kCfl[k], dir);
       if (const auto& j = cache[key]) {
-        m[k] = metric(*j, s.metric);
+        m[k] = metric_value(*j, s.metric);
         w[k] = j->value("wall_time_s", NAN);
-        steps[k] = metric(*j, "steps");
+        steps[k] = metric_value(*j, "steps");
       }
     }
-    auto at = [&](double cfl) { return m[std::find(kCfl.begin(), kCfl.end(), cfl) - kCfl.begin()]; };
+    auto k_of = [](double cfl) { return static_cast<std::size_t>(std::find(kCfl.begin(), kCfl.end(), cfl) - kCfl.begin()); };
+    auto at = [&](double cfl) { return m[k_of(cfl)]; };
     // The step actually taken, as a cfl: above some cfl another limit (a contact's, the damping's)
     // may set the step, and the steps stop falling (the six-block wall above 0.35).
     std::vector<double> x_eff(kCfl.size());
@@ -134,18 +129,18 @@ int main(int argc, char** argv) {
     const double perturbed_cfl = 1.001 * s.scene_cfl;
     const auto pkey = std::make_pair(s.program + s.args, perturbed_cfl);
     if (!cache.count(pkey)) cache[pkey] = run_point(s, perturbed_cfl, dir);
-    const double perturbed = cache[pkey] ? metric(*cache[pkey], s.metric) : NAN;
+    const double perturbed = cache[pkey] ? metric_value(*cache[pkey], s.metric) : NAN;
     const double scatter = std::max(residual, std::abs(at(s.scene_cfl) - perturbed));
     const double bound = std::max(kFraction * spatial, 2 * scatter);
 
     const std::string csv_path = res.file(s.name + ".csv");
     std::ofstream csv(csv_path);
     csv << "cfl,effective_cfl,value,time_error,wall_time_s,steps\n";
-    std::vector<double> x, err, wall, value;
+    std::vector<double> x, err, wall, value, time_error(kCfl.size());
     double chosen = NAN;
     bool ok_so_far = true;
     for (std::size_t k = 0; k < kCfl.size(); ++k) {
-      const double e = std::abs(slope) * std::pow(x_eff[k], p);  // the fitted time error
+      const double e = time_error[k] = std::abs(slope) * std::pow(x_eff[k], p);  // the fitted time error
       csv << kCfl[k] << ',' << x_eff[k] << ',' << m[k] << ',' << e << ',' << w[k] << ',' << steps[k] << '\n';
       ok_so_far = ok_so_far && std::isfinite(e) && e <= bound;
       if (ok_so_far) chosen = kCfl[k];
@@ -158,8 +153,7 @@ int main(int argc, char** argv) {
       table.push_back({{"case", s.name}, {"cfl", kCfl[k]}, {"effective_cfl", x_eff[k]}, {"value", m[k]}, {"time_error", e}, {"wall_time_s", w[k]},
                        {"steps", steps[k]}});
     }
-    const std::size_t k_scene = std::find(kCfl.begin(), kCfl.end(), s.scene_cfl) - kCfl.begin();
-    const double err_default = std::abs(slope) * std::pow(x_eff[k_scene], p);
+    const double err_default = time_error[k_of(s.scene_cfl)];
     res.series(s.name, csv_path);
     res.add({s.name + ": spatial error (" + s.metric + ")", spatial, NAN, 0, s.unit,
              s.spatial_source.empty() ? "the metric itself (cfl -> 0): an error against the exact solution"
