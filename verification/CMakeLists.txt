@@ -20,3 +20,11 @@ set_tests_properties(vv_check.known_deviation_at_accepted_value PROPERTIES LABEL
                      PASS_REGULAR_EXPRESSION "pinned: passed")
 set_tests_properties(vv_check.known_deviation_moved_fails PROPERTIES LABELS "unit;quick"
                      PASS_REGULAR_EXPRESSION "FAIL known deviation distance error moved from its accepted value 0.15 to 0.66")
+# A case program's own command line: --help prints the usage (exit 0); a missing --case/--results or
+# a --cfl out of (0, 2] is a usage error (exit 2), never an uncaught exception.
+add_test(NAME cli.case_usage COMMAND sh -c "$<TARGET_FILE:case_mms> --help | grep -q 'usage:' && \
+  { $<TARGET_FILE:case_mms> 2> err_usage.txt; rc=$?; cat err_usage.txt; test $rc -eq 2; } && \
+  grep -q -- '--case NAME and --results DIR are required' err_usage.txt && \
+  { $<TARGET_FILE:case_mms> --case x --results . --cfl 5 2> err_cfl.txt; rc=$?; cat err_cfl.txt; test $rc -eq 2; } && \
+  grep -q 'a number in (0, 2]' err_cfl.txt")
+set_tests_properties(cli.case_usage PROPERTIES LABELS "unit;quick")

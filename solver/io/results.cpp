@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
@@ -34,8 +35,28 @@ bool Metric::passed() const {
   return false;
 }
 
+namespace {
+
+// A case program's command line is read before anything runs, so a usage error ends the process
+// with the usage and exit status 2 (an uncaught exception would abort with a core dump instead).
+[[noreturn]] void usage_exit(const char* program, const std::string& kind, const std::string& requirement,
+                             const std::string& problem) {
+  if (!problem.empty()) std::fprintf(stderr, "%s: %s\n", program, problem.c_str());
+  std::fprintf(problem.empty() ? stdout : stderr,
+               "usage: %s --case NAME --results DIR [--tier quick|full] [--cfl X] [case options]\n"
+               "  a %s case: %s\n"
+               "  writes DIR/NAME.json (and DIR/NAME/); --cfl X runs every scene with time.cfl = X in (0, 2]\n"
+               "  the case's own options: its README; normally run by ctest (vv_add_case)\n",
+               program, kind.c_str(), requirement.c_str());
+  std::exit(problem.empty() ? 0 : 2);
+}
+
+}  // namespace
+
 CaseResults::CaseResults(int argc, char** argv, std::string kind, std::string requirement)
     : kind_(std::move(kind)), requirement_(std::move(requirement)) {
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") usage_exit(argv[0], kind_, requirement_, "");
   for (int i = 1; i + 1 < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--case") name_ = argv[++i];
@@ -46,13 +67,12 @@ CaseResults::CaseResults(int argc, char** argv, std::string kind, std::string re
       char* end = nullptr;
       const double cfl = std::strtod(v.c_str(), &end);
       if (end == v.c_str() || *end != '\0' || !(cfl > 0 && cfl <= 2.0))
-        throw std::invalid_argument(std::string(argv[0]) + ": --cfl '" + v + "': a number in (0, 2] (time.cfl)");
+        usage_exit(argv[0], kind_, requirement_, "--cfl '" + v + "': a number in (0, 2] (time.cfl)");
       cfl_override() = cfl;
       extra_["overrides"]["time.cfl"] = cfl;
     }
   }
-  if (name_.empty() || dir_.empty())
-    throw std::invalid_argument(std::string(argv[0]) + ": usage: --case NAME --results DIR");
+  if (name_.empty() || dir_.empty()) usage_exit(argv[0], kind_, requirement_, "--case NAME and --results DIR are required");
   std::filesystem::create_directories(dir_);
 }
 

@@ -35,8 +35,9 @@ foreach(model surface particles)
     list(APPEND samples_fixtures six_block_sample${suffix}_${id}_results)
   endforeach()
   vv_add_case(six_block_uncertainty${suffix} COMMAND case_six_block_uncertainty --contact ${model} KIND validation TIER full)
-  # The gather needs every sample and the coarse nominal run; the 0.25 and 0.125 cm runs only order
-  # it (without them it falls back to fewer levels and says so).
+  # The gather needs every sample and the coarse nominal run; the 0.25 and 0.125 cm runs and the
+  # time-step study only order it (without them it falls back to fewer levels, or to the spatial
+  # part of u_num, and says so).
   set_tests_properties(six_block_uncertainty${suffix}.run PROPERTIES FIXTURES_REQUIRED "${samples_fixtures}"
-                       DEPENDS "six_block_collapse${suffix}.run;six_block_collapse_finest${suffix}.run")
+                       DEPENDS "six_block_collapse${suffix}.run;six_block_collapse_finest${suffix}.run;time_step_study.run")
 endforeach()

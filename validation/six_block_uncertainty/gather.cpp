@@ -1,10 +1,11 @@
 // Gathers the six-block input-uncertainty sample (README.md here) and makes the ASME V&V 20-2009
-// comparison of the run-out of Block No. 1 with the experiment (item 3):
+// comparison of the run-out of Block No. 1 with the experiment:
 //   E = S - D,  u_val = sqrt(u_num^2 + u_input^2 + u_D^2)
 // S the model's run-out at the finest level that ran, D = 68 cm, u_num from the three-grid GCI
 // (Celik et al. 2008) over 0.5 / 0.25 / 0.125 cm when all ran and converge monotonically, else the
-// two-grid GCI (Roache, p = 1 assumed) of the two finest levels that ran; u_input the sample's
-// standard deviation, u_D the reading uncertainty of "~68 cm" (data/six_block/README.md).
+// two-grid GCI (Roache, p = 1 assumed) of the two finest levels that ran, with the time-step error
+// in quadrature; u_input the sample's standard deviation, u_D the reading uncertainty of "~68 cm"
+// (data/six_block/README.md).
 #include "design.hpp"
 
 #include "analysis/gci.hpp"
@@ -209,6 +210,24 @@ int main(int argc, char** argv) {
       res.note("u_num needs the run-out at two levels at least (six_block_collapse_coarse and six_block_collapse); "
                "missing, so u_val leaves it out and understates the validation uncertainty");
     }
+  }
+  // The time-stepping error of the run-out (verification/time_step_study: first order in the step,
+  // measured at 0.5 cm with the scene's contact) joins u_num in quadrature. It is taken at 0.5 cm for
+  // every level and both contact models: at a fixed cfl the step halves with the spacing, so a
+  // first-order time error at a finer level is smaller and the coarse value bounds it from above.
+  const auto steps = load(res.dir(), "time_step_study");
+  const std::string tss = "six_block_collapse_coarse: ";
+  const double u_time = metric(steps, tss + "spatial error (" + runout + ")") *
+                        metric(steps, tss + "time error at the scene's cfl / spatial error");
+  if (std::isfinite(u_time)) {
+    const double u_space = u_num;
+    u_num = std::isfinite(u_space) ? std::hypot(u_space, u_time) : u_time;
+    u_num_basis += (u_num_basis.empty() ? "" : "; ") + std::string("with the time-step error at 0.5 cm in quadrature");
+    res.add({"u_num, spatial part", u_space, NAN, 0, "m", src, Check::info});
+    res.add({"u_num, time-step part (time_step_study, 0.5 cm)", u_time, NAN, 0, "m", "verification/time_step_study", Check::info});
+  } else {
+    res.note("the time-step study's results are missing (time_step_study, full tier): u_num is the spatial part only "
+             "and understates the numerical uncertainty by up to 0.12 cm (that study's 0.5 cm figure)");
   }
   const double E = S - kD;
   const double u_val = std::sqrt((std::isfinite(u_num) ? u_num * u_num : 0.0) + (std::isfinite(u_input) ? u_input * u_input : 0.0) + kUD * kUD);
