@@ -15,6 +15,7 @@ struct KernelPairs {
   std::vector<std::uint32_t> j;            // neighbour index, numbered as State::points
   std::vector<double> dw_over_r;
   std::uint64_t step = ~std::uint64_t(0);  // State::step they were computed at (positions of that step)
+  std::uint64_t generation = 0;            // counts refreshes: a key for what was computed from them
   std::size_t size() const;                // pairs held
 };
 

@@ -24,6 +24,7 @@ void State::refresh_kernel_pairs() {
   const std::size_t ns = soil.size(), g0 = ghost_offset();
   auto& P = pairs;
   P.step = step;
+  ++P.generation;
   P.first.resize(ns);
   P.last.resize(ns);
   P.j.resize(neighbours.pairs());

@@ -201,6 +201,7 @@ Scene parse_scene(std::shared_ptr<toml::table> root, const std::string& file) {
   }
   if (auto k = top.table("kernel")) {
     s.h_over_dx = k->number("h_over_dx", "-", {1.2, 1.5}, 1.3);  // 1.2-1.5: see data/scenes/README.md
+    s.corrected_velocity_gradient = k->text("velocity_gradient", {"standard", "corrected"}, "standard") == "corrected";
     k->finish();
   }
   for (auto& mk : top.tables("materials")) {

@@ -57,6 +57,10 @@ struct Scene {
   bool remove_escaped = false;
   Vec2 gravity = Vec2(0, -9.81);
   double h_over_dx = 1.3;
+  // [kernel] velocity_gradient = "corrected": the soil's velocity gradient with the kernel-gradient
+  // correction of Bonet & Lok (1999), exact for a linear velocity field also where the support is cut
+  // by a free surface; "standard" (default): the plain SPH sum of eqs 10, 12.
+  bool corrected_velocity_gradient = false;
   double soil_spacing = 0; // m
   std::vector<std::string> effects;
   std::vector<Material> materials;

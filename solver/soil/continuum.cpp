@@ -4,13 +4,15 @@
 #include "core/error.hpp"
 #include "soil/sph_neighbour.hpp"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 
 namespace sph {
 
 SoilContinuum::SoilContinuum(const Scene& scene, std::string name, std::vector<std::unique_ptr<SoilLaw>> laws)
-    : name_(std::move(name)), laws_(std::move(laws)), cfl_(scene.cfl) {
+    : name_(std::move(name)), laws_(std::move(laws)), cfl_(scene.cfl), corrected_(scene.corrected_velocity_gradient) {
   for (std::size_t m = 0; m < laws_.size(); ++m)
     if (laws_[m]) {
       const double c = std::sqrt(laws_[m]->moduli().constrained() / scene.materials[m].density);
@@ -38,12 +40,37 @@ static void per_sph_point(const State& st, F&& f) {
   for (std::size_t g = 0; g < ng; ++g) f(g0 + g, st.ghosts.m[g], st.ghosts.rho[g], st.ghosts.s[g]);
 }
 
-// grad v at particle a (eqs 10, 12): L^{ab} = sum_b (m_b/rho_b) (v_b - v_a)^a (grad_a W_ab)^b.
+// The kernel-gradient correction of Bonet & Lok (1999): A^{ab} = sum_b (m_b/rho_b) (x_b - x_a)^a
+// (grad_a W_ab)^b is the plain sum's gradient of v = x, so L A^-1 is exact for a linear field
+// wherever A is invertible. A particle whose support is nearly empty in some direction (A's smaller
+// singular value below kMinCorrection: a particle thrown loose) keeps the plain sum (A^-1 = I), as
+// A^-1 would amplify its noise. Computed once per set of kernel pairs, for the forces and the
+// velocity gradient at those positions.
+void SoilContinuum::update_correction(const State& st) {
+  constexpr double kMinCorrection = 0.25;  // A ~ I inside; ~0.5 normal to a straight free surface
+  const KernelPairs& P = current_pairs(st);
+  if (correction_generation_ == P.generation && correction_.size() == st.soil.size()) return;
+  correction_.resize(st.soil.size());
+#pragma omp parallel for schedule(static) if(st.soil.size() >= kMinParallel)
+  for (std::size_t a = 0; a < st.soil.size(); ++a) {
+    Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
+    for_each_sph_pair(st, P, a, [&](const SphNeighbour& nb, const Vec2& xab, double dwr, std::uint32_t) {
+      A.noalias() -= ((nb.m / nb.rho) * xab) * (dwr * xab).transpose();
+    });
+    const Eigen::JacobiSVD<Eigen::Matrix2d> svd(A);
+    correction_[a] = svd.singularValues()(1) >= kMinCorrection ? Eigen::Matrix2d(A.inverse()) : Eigen::Matrix2d::Identity();
+  }
+  correction_generation_ = P.generation;
+}
+
+// grad v at particle a (eqs 10, 12): L^{ab} = sum_b (m_b/rho_b) (v_b - v_a)^a (grad_a W_ab)^b, or
+// L A^-1 with the correction.
 void SoilContinuum::velocity_gradient(State& st) {
   auto& soil = st.soil;
   const KernelPairs& P = current_pairs(st);
   volume_.resize(st.ghost_offset() + st.ghosts.size());
   per_sph_point(st, [&](std::size_t k, double m, double rho, const Stress&) { volume_[k] = m / rho; });
+  if (corrected_) update_correction(st);
 #pragma omp parallel for schedule(static) if(soil.size() >= kMinParallel)
   for (std::size_t a = 0; a < soil.size(); ++a) {
     double lxx = 0, lxy = 0, lyx = 0, lyy = 0;
@@ -56,6 +83,10 @@ void SoilContinuum::velocity_gradient(State& st) {
       lyx += dv.y() * grad.x();
       lyy += dv.y() * grad.y();
     });
+    if (corrected_) {
+      const Eigen::Matrix2d L = (Eigen::Matrix2d() << lxx, lxy, lyx, lyy).finished() * correction_[a];
+      lxx = L(0, 0), lxy = L(0, 1), lyx = L(1, 0), lyy = L(1, 1);
+    }
     soil.d[a] = {lxx, lyy, 0.5 * (lxy + lyx), 0.5 * (lxy - lyx)};
     soil.drho[a] = -soil.rho[a] * (lxx + lyy);
   }
@@ -72,9 +103,33 @@ void SoilContinuum::advance(State& st, double dt) {
 
 // Eq. 2 without C_ab (the stabilisation effects add theirs):
 //   a_a += sum_b m_b (sigma_a / rho_a^2 + sigma_b / rho_b^2) . grad_a W_ab
+// With the corrected velocity gradient each stress meets its particle's corrected kernel gradient,
+//   a_a += sum_b m_b (sigma_a A_a^-T / rho_a^2 + sigma_b A_b^-T / rho_b^2) . grad_a W_ab,
+// the force that does the work the corrected strain rate stores (the power sum_a V_a sigma_a : L_a
+// of L = L_plain A^-1, rearranged by pairs), so the elastic energy is conserved as in the plain
+// scheme; pairwise antisymmetric, so linear momentum is conserved too. Wall images keep A = I.
 void SoilContinuum::forces(State& st) {
   auto& soil = st.soil;
   const KernelPairs& P = current_pairs(st);
+  if (corrected_) {
+    update_correction(st);
+    traction_rho2_.resize(st.ghost_offset() + st.ghosts.size());
+    const std::size_t ns = soil.size();
+    per_sph_point(st, [&](std::size_t k, double, double rho, const Stress& s) {
+      const Eigen::Matrix2d sigma = (Eigen::Matrix2d() << s.xx, s.xy, s.xy, s.yy).finished() / (rho * rho);
+      traction_rho2_[k] = k < ns ? Eigen::Matrix2d(sigma * correction_[k].transpose()) : sigma;
+    });
+#pragma omp parallel for schedule(static) if(soil.size() >= kMinParallel)
+    for (std::size_t a = 0; a < soil.size(); ++a) {
+      const Eigen::Matrix2d& ta = traction_rho2_[a];
+      Vec2 acc = Vec2::Zero();
+      for_each_sph_pair(st, P, a, [&](const SphNeighbour& nb, const Vec2& xab, double dwr, std::uint32_t b) {
+        acc.noalias() += nb.m * (ta + traction_rho2_[b]) * (dwr * xab);
+      });
+      soil.a[a] += acc;
+    }
+    return;
+  }
   stress_rho2_.resize(st.ghost_offset() + st.ghosts.size());
   per_sph_point(st, [&](std::size_t k, double, double rho, const Stress& s) {
     const double i = 1.0 / (rho * rho);

@@ -4,7 +4,8 @@
 //   soil.elastic          hypo-elastic with the Jaumann rate (eq. 13 without the plastic term)
 //   soil.drucker_prager   eqs 5-9, 13 with the return of Bui et al. (2008)
 // Density evolves by continuity, d rho/dt = -rho div v (summation density would under-estimate it
-// at the free surface, which is most of a collapsing slope).
+// at the free surface, which is most of a collapsing slope). The velocity gradient is the plain SPH
+// sum, or with [kernel] velocity_gradient = "corrected" the kernel-gradient-corrected one.
 #include "run/effect.hpp"
 #include "scene/scene.hpp"
 #include "soil/linear_elastic.hpp"
@@ -41,12 +42,17 @@ class SoilContinuum : public Effect {
 
  private:
   void velocity_gradient(State& s);
+  void update_correction(const State& s);
   std::vector<double> volume_;                 // m / rho per SPH point (State::points numbering)
   std::vector<Eigen::Vector3d> stress_rho2_;   // (sigma_xx, sigma_yy, sigma_xy) / rho^2 per SPH point
+  std::vector<Eigen::Matrix2d> correction_;    // A^-1 per soil particle (corrected gradient only)
+  std::vector<Eigen::Matrix2d> traction_rho2_; // sigma A^-T / rho^2 per SPH point (corrected gradient only)
+  std::uint64_t correction_generation_ = 0;    // the KernelPairs::generation correction_ belongs to
   std::string name_;
   std::vector<std::unique_ptr<SoilLaw>> laws_;  // by scene material index (null: not soil)
   std::vector<std::vector<std::size_t>> members_;  // soil particles of each material
   double cfl_ = 0.2, c_max_ = 0;
+  bool corrected_ = false;  // [kernel] velocity_gradient = "corrected"
 };
 
 std::unique_ptr<Effect> make_elastic_soil(const Scene& scene);

@@ -53,6 +53,11 @@ struct PlateRun {
   std::string status;
 };
 
+// "[kernel] velocity_gradient = ..." for the plate's scenes: "standard" or "corrected".
+std::string g_gradient = "standard";
+
+std::string kernel_section() { return "[kernel]\nvelocity_gradient = \"" + g_gradient + "\"\n"; }
+
 std::string scene_text(double dx, bool artificial_stress, double end) {
   // domain.min lies a whole number of spacings below and left of the plate (at H/5 and H/10), so
   // the lattice fills the plate with exactly H/dx rows; +-0.25 m holds the large swing.
@@ -61,7 +66,7 @@ std::string scene_text(double dx, bool artificial_stress, double end) {
     << "effects = [\"soil.elastic\", \"stabilisation.artificial_viscosity\", \"boundary.clamp\""
     << (artificial_stress ? ", \"stabilisation.artificial_stress\"" : "") << "]\n"
     << "[domain]\nmin = [-0.08, -0.25]\nmax = [0.3, 0.25]\n"
-    << "[time]\nend = " << end << "\n[output]\nvtk = false\n"
+    << "[time]\nend = " << end << "\n[output]\nvtk = false\n" << kernel_section()
     << "[[materials]]\nname = \"plate\"\ndensity = " << kRho << "\nyoung_modulus = " << kE
     << "\npoisson_ratio = " << kNu << "\n"
     // A light viscosity (as the tensile plate of verification/stability_contact): its damping of
@@ -84,7 +89,7 @@ double bending_stiffness_ratio(int per_h) {
   const double dx = kH / per_h, dt = 1e-9;  // dt: sigma changes by 1e-9 of itself, far inside round-off of the ratio
   std::ostringstream o;
   o << "effects = [\"soil.elastic\"]\n[domain]\nmin = [-0.08, -0.25]\nmax = [0.3, 0.25]\n[time]\nend = " << dt
-    << "\ndt = " << dt << "\n[output]\nvtk = false\n[[materials]]\nname = \"plate\"\ndensity = " << kRho
+    << "\ndt = " << dt << "\n[output]\nvtk = false\n" << kernel_section() << "[[materials]]\nname = \"plate\"\ndensity = " << kRho
     << "\nyoung_modulus = " << kE << "\npoisson_ratio = " << kNu << "\n[[soil]]\nmaterial = \"plate\"\nspacing = " << dx
     << "\nrectangle = {min = [" << -kSL << ", " << -0.5 * kH << "], max = [" << kL << ", " << 0.5 * kH << "]}\n";
   Simulation sim(parse_scene(o.str(), "bending_stiffness.toml"));
@@ -183,6 +188,7 @@ int main(int argc, char** argv) {
   std::vector<int> resolutions;
   for (int i = 1; i + 1 < argc; ++i)
     if (std::string(argv[i]) == "--per-thickness") resolutions.push_back(std::stoi(argv[i + 1]));
+    else if (std::string(argv[i]) == "--gradient") g_gradient = argv[i + 1];
   if (resolutions.empty()) resolutions = {5, 10};
   const double T = theory_period();
   nlohmann::json table = nlohmann::json::array();
