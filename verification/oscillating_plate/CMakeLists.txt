@@ -1,9 +1,11 @@
 add_executable(case_oscillating_plate oscillating_plate.cpp)
 target_link_libraries(case_oscillating_plate PRIVATE sphcore vv_warnings)
-# Full tier: ~30 min on one core (H/dx = 10 over 7 periods, twice). Known deviations (README
-# "Known deviation"): with the artificial stress the period is 18-27 % above Euler-Bernoulli, and at
-# H/dx = 5 the energy guard stops the run after 3 periods.
-vv_add_case(oscillating_plate COMMAND case_oscillating_plate KIND verification TIER full
-            KNOWN_DEVIATIONS "with artificial stress: period [H/dx = 5]"
-                             "with artificial stress: half periods swung [H/dx = 5]"
-                             "with artificial stress: period [H/dx = 10]")
+# Full tier: ~26 min on one core (H/dx = 20 with the corrected gradient is most of it). Known
+# deviations (README "Known deviation"): with the corrected gradient and the artificial stress the
+# period is 10 % above Euler-Bernoulli at H/dx = 10, and at H/dx = 20 the plate goes unstable at
+# its root after 2 periods.
+vv_add_case(oscillating_plate COMMAND case_oscillating_plate KIND verification TIER full TIMEOUT 5400
+            KNOWN_DEVIATIONS "with artificial stress, corrected gradient [H/dx = 10]: period"
+                             "with artificial stress, corrected gradient [H/dx = 20]: period"
+                             "with artificial stress, corrected gradient [H/dx = 20]: half periods swung"
+                             "with artificial stress, corrected gradient [H/dx = 20]: min pair distance / dx")

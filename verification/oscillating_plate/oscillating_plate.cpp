@@ -9,6 +9,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -53,12 +54,13 @@ struct PlateRun {
   std::string status;
 };
 
-// "[kernel] velocity_gradient = ..." for the plate's scenes: "standard" or "corrected".
-std::string g_gradient = "standard";
+// The plate's velocity gradient ([kernel] velocity_gradient): the plain SPH sum or the
+// kernel-gradient-corrected one (data/scenes/README.md).
+enum class Gradient { standard, corrected };
+const char* to_string(Gradient g) { return g == Gradient::corrected ? "corrected" : "standard"; }
+std::string kernel_section(Gradient g) { return std::string("[kernel]\nvelocity_gradient = \"") + to_string(g) + "\"\n"; }
 
-std::string kernel_section() { return "[kernel]\nvelocity_gradient = \"" + g_gradient + "\"\n"; }
-
-std::string scene_text(double dx, bool artificial_stress, double end) {
+std::string scene_text(double dx, bool artificial_stress, double end, Gradient g) {
   // domain.min lies a whole number of spacings below and left of the plate (at H/5 and H/10), so
   // the lattice fills the plate with exactly H/dx rows; +-0.25 m holds the large swing.
   std::ostringstream o;
@@ -66,7 +68,7 @@ std::string scene_text(double dx, bool artificial_stress, double end) {
     << "effects = [\"soil.elastic\", \"stabilisation.artificial_viscosity\", \"boundary.clamp\""
     << (artificial_stress ? ", \"stabilisation.artificial_stress\"" : "") << "]\n"
     << "[domain]\nmin = [-0.08, -0.25]\nmax = [0.3, 0.25]\n"
-    << "[time]\nend = " << end << "\n[output]\nvtk = false\n" << kernel_section()
+    << "[time]\nend = " << end << "\n[output]\nvtk = false\n" << kernel_section(g)
     << "[[materials]]\nname = \"plate\"\ndensity = " << kRho << "\nyoung_modulus = " << kE
     << "\npoisson_ratio = " << kNu << "\n"
     // A light viscosity (as the tensile plate of verification/stability_contact): its damping of
@@ -85,11 +87,11 @@ std::string scene_text(double dx, bool artificial_stress, double end) {
 // constrained modulus), weighted by y^2 as EI weights its fibres. Below 1 where the kernel support
 // is cut by the free faces (uncorrected SPH gradients): the Euler-Bernoulli period of a plate that
 // stiff is T / sqrt(ratio).
-double bending_stiffness_ratio(int per_h) {
+double bending_stiffness_ratio(int per_h, Gradient g) {
   const double dx = kH / per_h, dt = 1e-9;  // dt: sigma changes by 1e-9 of itself, far inside round-off of the ratio
   std::ostringstream o;
   o << "effects = [\"soil.elastic\"]\n[domain]\nmin = [-0.08, -0.25]\nmax = [0.3, 0.25]\n[time]\nend = " << dt
-    << "\ndt = " << dt << "\n[output]\nvtk = false\n" << kernel_section() << "[[materials]]\nname = \"plate\"\ndensity = " << kRho
+    << "\ndt = " << dt << "\n[output]\nvtk = false\n" << kernel_section(g) << "[[materials]]\nname = \"plate\"\ndensity = " << kRho
     << "\nyoung_modulus = " << kE << "\npoisson_ratio = " << kNu << "\n[[soil]]\nmaterial = \"plate\"\nspacing = " << dx
     << "\nrectangle = {min = [" << -kSL << ", " << -0.5 * kH << "], max = [" << kL << ", " << 0.5 * kH << "]}\n";
   Simulation sim(parse_scene(o.str(), "bending_stiffness.toml"));
@@ -107,14 +109,21 @@ double bending_stiffness_ratio(int per_h) {
   return num / den;
 }
 
-PlateRun plate_run(CaseResults& res, int per_h, double vf, bool artificial_stress) {
-  const double dx = kH / per_h, T = theory_period();
+// The name of one run's files and series, e.g. H10_corrected_on.
+std::string run_tag(int per_h, double vf, bool artificial_stress, Gradient g) {
   std::string tag = "H";  // appended piece by piece: "H" + std::string trips GCC 12's false -Wrestrict
   tag += std::to_string(per_h);
+  tag += g == Gradient::corrected ? "_corrected" : "";
   tag += vf == kVfLarge ? "_large" : "";
   tag += artificial_stress ? "_on" : "_off";
+  return tag;
+}
+
+PlateRun plate_run(CaseResults& res, int per_h, double vf, bool artificial_stress, Gradient g) {
+  const double dx = kH / per_h, T = theory_period();
+  const std::string tag = run_tag(per_h, vf, artificial_stress, g);
   // 7 theory periods: the SPH plate swings up to ~1.3 times slower (README), and still completes 5.
-  const std::string text = scene_text(dx, artificial_stress, (kPeriods + 2.0) * T);
+  const std::string text = scene_text(dx, artificial_stress, (kPeriods + 2.0) * T, g);
   std::ofstream(res.file("scene_" + tag + ".toml")) << text;  // the initial velocity is set below
   Simulation sim(parse_scene(text, "oscillating_plate.toml"));
   auto& soil = sim.state().soil;
@@ -170,11 +179,30 @@ PlateRun plate_run(CaseResults& res, int per_h, double vf, bool artificial_stres
     // Peak amplitude of the last complete half swing over the first's, per period.
     r.decay = std::pow(peaks.back() / peaks.front(), 2.0 / static_cast<double>(peaks.size() - 1));
   }
-  std::printf("  H/dx = %d, V_f = %g, artificial stress %s: %s; period %.5f s (theory %.5f s), %d half periods, "
-              "amplitude ratio per period %.4f, min pair distance / dx %.4f (first below 0.5 at %.4f s)\n",
-              per_h, vf, artificial_stress ? "on" : "off", r.status.c_str(), r.period, T, r.half_periods, r.decay,
-              r.min_ratio, r.t_below_half);
+  std::printf("  H/dx = %d, V_f = %g, %s gradient, artificial stress %s: %s; period %.5f s (theory %.5f s), "
+              "%d half periods, amplitude ratio per period %.4f, min pair distance / dx %.4f (first below 0.5 at %.4f s)\n",
+              per_h, vf, to_string(g), artificial_stress ? "on" : "off", r.status.c_str(), r.period, T, r.half_periods,
+              r.decay, r.min_ratio, r.t_below_half);
+  std::fflush(stdout);
   return r;
+}
+
+// One plate configuration's metrics: judged (the requirement) or reported.
+void add_metrics(CaseResults& res, const PlateRun& r, const std::string& label, bool judged) {
+  const double T = theory_period();
+  // 5 %: the bound of the requirement; the clamp's root rotation and shear (Timoshenko) lengthen the
+  // period of a plate with H/L = 0.1 by ~1-2 % (README), the rest is for the SPH discretisation.
+  res.add({label + ": period", r.period, T, judged ? 0.05 : 0.0, "s", judged ? "Euler-Bernoulli (Gray et al. 2001)" : "reported",
+           judged ? Check::relative : Check::info});
+  res.add({label + ": half periods swung", static_cast<double>(r.half_periods), NAN, judged ? 2.0 * kPeriods : 0.0, "-",
+           judged ? ">= 2 x 5 (README)" : "reported", judged ? Check::at_least : Check::info});
+  res.add({label + ": min pair distance / dx", r.min_ratio, NAN, judged ? 0.5 : 0.0, "-",
+           judged ? "no clumping: >= 0.5 dx (README)" : "reported", judged ? Check::at_least : Check::info});
+  res.add({label + ": first time below 0.5 dx", r.t_below_half, NAN, 0, "s", "NaN: never", Check::info});
+  res.add({label + ": amplitude ratio per period", r.decay, NAN, 0, "-", "reported", Check::info});
+  res.add({label + ": larger principal stress of the closest pair", r.tension_at_min, NAN, 0, "Pa", "> 0: in tension",
+           Check::info});
+  res.add({label + ": run completed", r.status == "completed" ? 1.0 : 0.0, NAN, 0, "-", r.status, Check::info});
 }
 
 }  // namespace
@@ -183,76 +211,68 @@ int main(int argc, char** argv) {
   CaseResults res(argc, argv, "verification",
                   "With the artificial stress on, the SPH plate clamped at its root and set swinging in its first "
                   "bending mode shall swing for at least 5 periods with a period within 5 % of Euler-Bernoulli "
-                  "theory at each resolution, its minimum pair distance above 0.5 dx; the runs without it are "
-                  "reported.");
-  std::vector<int> resolutions;
+                  "theory at each of two resolutions, its minimum pair distance above 0.5 dx; the runs without it, "
+                  "and with the plain SPH velocity gradient, are reported.");
+  // Judged: the corrected velocity gradient at H/dx = 10 and 20 (--per-thickness N, repeatable, picks
+  // others). Reported: the plain gradient at 5 and 10, the corrected one at 5, each with and without
+  // the artificial stress, and the large swing at 5 (README).
+  std::vector<int> judged;
   for (int i = 1; i + 1 < argc; ++i)
-    if (std::string(argv[i]) == "--per-thickness") resolutions.push_back(std::stoi(argv[i + 1]));
-    else if (std::string(argv[i]) == "--gradient") g_gradient = argv[i + 1];
-  if (resolutions.empty()) resolutions = {5, 10};
+    if (std::string(argv[i]) == "--per-thickness") judged.push_back(std::stoi(argv[i + 1]));
+  if (judged.empty()) judged = {10, 20};
   const double T = theory_period();
+  struct Config {
+    int per_h;
+    Gradient g;
+    double vf;
+    bool on, judged;
+  };
+  std::vector<Config> configs;
+  for (int n : {5, 10})
+    for (bool on : {true, false}) configs.push_back({n, Gradient::standard, kVfSmall, on, false});
+  for (int n : judged) configs.push_back({n, Gradient::corrected, kVfSmall, true, true});
+  for (int n : {5, 10})  // the corrected gradient without the artificial stress, where affordable
+    if (n <= judged.front()) configs.push_back({n, Gradient::corrected, kVfSmall, false, false});
+  if (std::find(judged.begin(), judged.end(), 5) == judged.end())
+    configs.push_back({5, Gradient::corrected, kVfSmall, true, false});
+  for (Gradient g : {Gradient::standard, Gradient::corrected})
+    for (bool on : {true, false}) configs.push_back({5, g, kVfLarge, on, false});
+
   nlohmann::json table = nlohmann::json::array();
-  for (int n : resolutions) {
-    const PlateRun on = plate_run(res, n, kVfSmall, true), off = plate_run(res, n, kVfSmall, false);
-    const std::string at = " [H/dx = " + std::to_string(n) + "]";
-    // 5 %: the bound; the clamp's root rotation and shear (Timoshenko) lengthen the period
-    // of a plate with H/L = 0.1 by ~1-2 % (README), the rest is for the SPH discretisation.
-    res.add({"with artificial stress: period" + at, on.period, T, 0.05, "s", "Euler-Bernoulli (Gray et al. 2001)",
-             Check::relative});
-    res.add({"with artificial stress: half periods swung" + at, static_cast<double>(on.half_periods), NAN, 2.0 * kPeriods, "-",
-             ">= 2 x 5 (README)", Check::at_least});
-    res.add({"with artificial stress: min pair distance / dx" + at, on.min_ratio, NAN, 0.5, "-",
-             "no clumping: >= 0.5 dx (README)", Check::at_least});
-    res.add({"with artificial stress: amplitude ratio per period" + at, on.decay, NAN, 0, "-", "reported", Check::info});
-    res.add({"with artificial stress: larger principal stress of the closest pair" + at, on.tension_at_min, NAN, 0,
-             "Pa", "> 0: in tension", Check::info});
-    res.add({"without artificial stress: period" + at, off.period, T, 0, "s", "reported", Check::info});
-    res.add({"without artificial stress: half periods swung" + at, static_cast<double>(off.half_periods), NAN, 0, "-", "reported",
-             Check::info});
-    res.add({"without artificial stress: min pair distance / dx" + at, off.min_ratio, NAN, 0, "-", "reported",
-             Check::info});
-    res.add({"without artificial stress: first time below 0.5 dx" + at, off.t_below_half, NAN, 0, "s", "NaN: never",
-             Check::info});
-    res.add({"without artificial stress: amplitude ratio per period" + at, off.decay, NAN, 0, "-", "reported",
-             Check::info});
-    res.add({"without artificial stress: larger principal stress of the closest pair" + at, off.tension_at_min, NAN,
-             0, "Pa", "> 0: in tension", Check::info});
-    const double stiffness = bending_stiffness_ratio(n);
-    res.add({"SPH bending stiffness / continuum's" + at, stiffness, NAN, 0, "-", "v_x = x y, one step", Check::info});
-    res.add({"Euler-Bernoulli period at the SPH bending stiffness" + at, T / std::sqrt(stiffness), NAN, 0, "s",
-             "T / sqrt(ratio)", Check::info});
-    table.push_back({{"per_thickness", n}, {"V_f", kVfSmall}, {"stiffness_ratio", stiffness}, {"period_on", on.period}, {"period_off", off.period}, {"theory", T},
-                     {"decay_on", on.decay}, {"decay_off", off.decay}, {"min_ratio_on", on.min_ratio},
-                     {"min_ratio_off", off.min_ratio}, {"status_on", on.status}, {"status_off", off.status}});
+  for (const Config& c : configs) {
+    const PlateRun r = plate_run(res, c.per_h, c.vf, c.on, c.g);
+    std::string label = c.on ? "with artificial stress" : "without artificial stress";
+    label += c.g == Gradient::corrected ? ", corrected gradient" : ", plain gradient";
+    label += " [H/dx = " + std::to_string(c.per_h) + (c.vf == kVfLarge ? ", V_f = 0.05]" : "]");
+    add_metrics(res, r, label, c.judged);
+    table.push_back({{"per_thickness", c.per_h}, {"gradient", to_string(c.g)}, {"V_f", c.vf}, {"artificial_stress", c.on},
+                     {"judged", c.judged}, {"period", r.period}, {"theory", T}, {"decay", r.decay},
+                     {"min_ratio", r.min_ratio}, {"half_periods", r.half_periods}, {"status", r.status}});
   }
-  // The large swing at the coarse resolution: what the artificial stress is for (reported).
-  const PlateRun on = plate_run(res, resolutions.front(), kVfLarge, true);
-  const PlateRun off = plate_run(res, resolutions.front(), kVfLarge, false);
-  const std::string at = " [H/dx = " + std::to_string(resolutions.front()) + ", V_f = 0.05]";
-  for (const auto& [which, r] : {std::pair{"with", &on}, std::pair{"without", &off}}) {
-    const std::string w = std::string(which) + " artificial stress: ";
-    res.add({w + "min pair distance / dx" + at, r->min_ratio, NAN, 0, "-", "reported", Check::info});
-    res.add({w + "first time below 0.5 dx" + at, r->t_below_half, NAN, 0, "s", "NaN: never", Check::info});
-    res.add({w + "period" + at, r->period, T, 0, "s", "reported", Check::info});
-    res.add({w + "run completed" + at, r->status == "completed" ? 1.0 : 0.0, NAN, 0, "-", "", Check::info});
-  }
-  table.push_back({{"per_thickness", resolutions.front()}, {"V_f", kVfLarge}, {"period_on", on.period},
-                   {"period_off", off.period}, {"min_ratio_on", on.min_ratio}, {"min_ratio_off", off.min_ratio},
-                   {"status_on", on.status}, {"status_off", off.status}});
+  std::vector<int> stiffness_levels = {5, 10};
+  for (int n : judged)
+    if (std::find(stiffness_levels.begin(), stiffness_levels.end(), n) == stiffness_levels.end()) stiffness_levels.push_back(n);
+  for (int n : stiffness_levels)
+    for (Gradient g : {Gradient::standard, Gradient::corrected}) {
+      const std::string at = std::string(" (") + to_string(g) + " gradient) [H/dx = " + std::to_string(n) + "]";
+      const double stiffness = bending_stiffness_ratio(n, g);
+      res.add({"SPH bending stiffness / continuum's" + at, stiffness, NAN, 0, "-", "v_x = x y, one step", Check::info});
+      res.add({"Euler-Bernoulli period at the SPH bending stiffness" + at, T / std::sqrt(stiffness), NAN, 0, "s",
+               "T / sqrt(ratio)", Check::info});
+    }
   res.extra()["runs"] = table;
   nlohmann::json plots = nlohmann::json::array();
-  for (int n : resolutions)
-    for (const char* s : {"on", "off"})
-      plots.push_back({{"title", "oscillating plate H/dx = " + std::to_string(n) + ", artificial stress " + s +
-                                     ": tip deflection"},
-                       {"series", "plate_H" + std::to_string(n) + "_" + s}, {"x", "t"}, {"y", {"tip_y_m"}},
-                       {"xlabel", "t [s]"}, {"ylabel", "tip y [m]"}, {"logx", false}, {"logy", false}});
-  for (const char* s : {"on", "off"})
-    plots.push_back({{"title", "oscillating plate H/dx = " + std::to_string(resolutions.front()) + ", V_f = 0.05, "
-                               "artificial stress " + s + ": minimum pair distance"},
-                     {"series", "plate_H" + std::to_string(resolutions.front()) + "_large_" + s}, {"x", "t"},
-                     {"y", {"min_pair_over_dx"}}, {"xlabel", "t [s]"}, {"ylabel", "min pair distance / dx"},
-                     {"logx", false}, {"logy", false}});
+  for (const Config& c : configs) {
+    if (c.vf == kVfLarge && c.g == Gradient::corrected) continue;
+    const std::string tag = run_tag(c.per_h, c.vf, c.on, c.g);
+    const std::string what = c.vf == kVfLarge ? "minimum pair distance" : "tip deflection";
+    plots.push_back({{"title", "oscillating plate H/dx = " + std::to_string(c.per_h) + ", " + to_string(c.g) +
+                                   " gradient" + (c.vf == kVfLarge ? ", V_f = 0.05" : "") + ", artificial stress " +
+                                   (c.on ? "on" : "off") + ": " + what},
+                     {"series", "plate_" + tag}, {"x", "t"},
+                     {"y", {c.vf == kVfLarge ? "min_pair_over_dx" : "tip_y_m"}}, {"xlabel", "t [s]"},
+                     {"ylabel", c.vf == kVfLarge ? "min pair distance / dx" : "tip y [m]"}, {"logx", false}, {"logy", false}});
+  }
   res.extra()["plots"] = plots;
   return res.write();
 }
