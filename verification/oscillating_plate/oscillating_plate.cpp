@@ -1,19 +1,24 @@
 // The oscillating elastic plate of Gray, Monaghan & Swift (2001, CMAME 190, sect. 5.2): a plate
 // L x H clamped at its root, set swinging in its first bending mode, with and without the
-// artificial stress; its period against Euler-Bernoulli theory, its amplitude decay and its minimum
-// pair distance (README.md here: requirement, reference, tolerances).
+// artificial stress; its period against Timoshenko beam theory, its amplitude decay and its minimum
+// pair distance, and what the period is made of (README.md here: requirement, reference, tolerances).
 #include "../common/run_status.hpp"
+#include "analysis/timoshenko_beam.hpp"
 #include "io/results.hpp"
+#include "kernel/cubic_spline.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
 
 #include <Eigen/Dense>
+#include <gsl/gsl_integration.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -26,26 +31,46 @@ namespace {
 // Gray et al. (2001): L = 0.2 m, H = 0.02 m, rho 1000 kg/m^3, E 2 MPa, nu 0.3975; the root,
 // SL = 0.06 m (three thicknesses, beyond two kernel supports at H/5), is held.
 constexpr double kL = 0.2, kH = 0.02, kSL = 0.06, kRho = 1000.0, kE = 2e6, kNu = 0.3975;
-constexpr double kKL = 1.875;  // first root of cos(kL) cosh(kL) = -1 (clamped-free)
 // V_f: tip speed over c0. 0.01 (judged) gives a tip amplitude of ~0.13 L, where linear theory holds,
 // and a peak bending strain of ~3 % at the root: the plate's faces swing into tension. 0.05 (the
 // SPHinXsys setting, reported) swings the tip by ~0.5 L, ~15 % strain: the plain run clumps there.
 constexpr double kVfSmall = 0.01, kVfLarge = 0.05;
 constexpr int kPeriods = 5;
+// Gray et al. (2001) for elastic solids: epsilon 0.3, n 4.
+constexpr double kEpsilon = 0.3, kN = 4.0;
+// Monaghan's viscosity at its standard alpha = 1 (Monaghan 1992), beta 0: it damps the zero-energy
+// zigzag the compressed side of the root grows at H/dx = 20 with alpha = 0.1 (README); its cost to
+// the swing is the decay the case reports.
+constexpr double kAlpha = 1.0, kAlphaLight = 0.1;
 
-// Euler-Bernoulli plate (plane strain), first mode: omega^2 = E H^2 k^4 / (12 rho (1 - nu^2)).
-double theory_period() {
-  const double k = kKL / kL;
-  const double omega = std::sqrt(kE * kH * kH * std::pow(k, 4) / (12.0 * kRho * (1.0 - kNu * kNu)));
-  return 2.0 * std::numbers::pi / omega;
+// The plate as a plane-strain beam: bending modulus E / (1 - nu^2), Cowper's shear coefficient.
+analysis::Beam beam() {
+  return {kL, kH, kRho, kE / (1.0 - kNu * kNu), kE / (2.0 * (1.0 + kNu)), analysis::cowper_rectangle(kNu)};
 }
+double euler_bernoulli_period() { return 2.0 * std::numbers::pi / analysis::euler_bernoulli_omega(beam()); }
+// The reference: Timoshenko (shear and rotary inertia), 0.96 % longer than Euler-Bernoulli here.
+double theory_period() { return 2.0 * std::numbers::pi / analysis::timoshenko_omega(beam()); }
 
-// The first mode shape f(x) = M (cos kx - cosh kx) - N (sin kx - sinh kx), scaled so f(L) = 1.
-double mode_shape(double x) {
-  const double s = kKL, M = std::sin(s) + std::sinh(s), N = std::cos(s) + std::cosh(s);
-  const auto f = [&](double u) { return M * (std::cos(s * u) - std::cosh(s * u)) - N * (std::sin(s * u) - std::sinh(s * u)); };
-  return f(x / kL) / f(1.0);
-}
+// The first mode f(x) = M (cos kx - cosh kx) - N (sin kx - sinh kx), M = sin kL + sinh kL,
+// N = cos kL + cosh kL, scaled so f(L) = 1, and its derivatives in x.
+struct ModeShape {
+  double s = analysis::kClampedFreeRoot, M = std::sin(s) + std::sinh(s), N = std::cos(s) + std::cosh(s);
+  double raw(double u) const { return M * (std::cos(s * u) - std::cosh(s * u)) - N * (std::sin(s * u) - std::sinh(s * u)); }
+  double scale = raw(1.0);
+  double f(double x) const { return raw(x / kL) / scale; }
+  double df(double x) const {
+    const double u = x / kL;
+    return s / kL * (-M * (std::sin(s * u) + std::sinh(s * u)) - N * (std::cos(s * u) - std::cosh(s * u))) / scale;
+  }
+  double d2f(double x) const {
+    const double u = x / kL;
+    return s * s / (kL * kL) * (-M * (std::cos(s * u) + std::cosh(s * u)) + N * (std::sin(s * u) + std::sinh(s * u))) / scale;
+  }
+  double d3f(double x) const {
+    const double u = x / kL;
+    return std::pow(s / kL, 3) * (M * (std::sin(s * u) - std::sinh(s * u)) + N * (std::cos(s * u) + std::cosh(s * u))) / scale;
+  }
+};
 
 struct PlateRun {
   double period = NAN, decay = NAN, min_ratio = NAN, t_below_half = NAN;
@@ -58,80 +83,160 @@ struct PlateRun {
 // kernel-gradient-corrected one (data/scenes/README.md).
 enum class Gradient { standard, corrected };
 const char* to_string(Gradient g) { return g == Gradient::corrected ? "corrected" : "standard"; }
-std::string kernel_section(Gradient g) { return std::string("[kernel]\nvelocity_gradient = \"") + to_string(g) + "\"\n"; }
 
-std::string scene_text(double dx, bool artificial_stress, double end, Gradient g) {
-  // domain.min lies a whole number of spacings below and left of the plate (at H/5 and H/10), so
-  // the lattice fills the plate with exactly H/dx rows; +-0.25 m holds the large swing.
+// One plate run: resolution, gradient, swing, the artificial stress's epsilon (0: off) and the
+// viscosity's alpha; judged runs are the requirement, the others are reported.
+struct Config {
+  int per_h = 10;
+  Gradient g = Gradient::corrected;
+  double vf = kVfSmall, epsilon = kEpsilon, alpha = kAlpha;
+  bool judged = false;
+  bool on() const { return epsilon > 0; }
+  // The name of the run's files and series, e.g. H10_corrected_on, H10_corrected_eps0.15_on.
+  std::string tag() const {
+    std::string t = "H";  // appended piece by piece: "H" + std::string trips GCC 12's false -Wrestrict
+    t += std::to_string(per_h);
+    t += g == Gradient::corrected ? "_corrected" : "";
+    t += vf == kVfLarge ? "_large" : "";
+    if (on() && epsilon != kEpsilon) t += "_eps" + number(epsilon);
+    if (alpha != kAlpha) t += "_alpha" + number(alpha);
+    t += on() ? "_on" : "_off";
+    return t;
+  }
+  std::string label() const {
+    std::string l = on() ? "with artificial stress" : "without artificial stress";
+    l += g == Gradient::corrected ? ", corrected gradient [H/dx = " : ", plain gradient [H/dx = ";
+    l += std::to_string(per_h);
+    if (vf == kVfLarge) l += ", V_f = 0.05";
+    if (on() && epsilon != kEpsilon) l += ", epsilon = " + number(epsilon);
+    if (alpha != kAlpha) l += ", alpha = " + number(alpha);
+    return l + "]";
+  }
+  static std::string number(double v) {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+  }
+};
+
+std::string scene_text(const Config& c, double end, double fixed_dt = 0.0) {
+  // domain.min lies a whole number of spacings below and left of the plate, so the lattice fills
+  // the plate with exactly H/dx rows; +-0.25 m holds the large swing.
   std::ostringstream o;
   o << "name = \"oscillating_plate\"\n"
     << "effects = [\"soil.elastic\", \"stabilisation.artificial_viscosity\", \"boundary.clamp\""
-    << (artificial_stress ? ", \"stabilisation.artificial_stress\"" : "") << "]\n"
+    << (c.on() ? ", \"stabilisation.artificial_stress\"" : "") << "]\n"
     << "[domain]\nmin = [-0.08, -0.25]\nmax = [0.3, 0.25]\n"
-    << "[time]\nend = " << end << "\n[output]\nvtk = false\n" << kernel_section(g)
+    << "[time]\nend = " << end << "\n";
+  if (fixed_dt > 0) o << "dt = " << fixed_dt << "\n";
+  o << "[output]\nvtk = false\n"
+    << "[kernel]\nvelocity_gradient = \"" << to_string(c.g) << "\"\n"
     << "[[materials]]\nname = \"plate\"\ndensity = " << kRho << "\nyoung_modulus = " << kE
     << "\npoisson_ratio = " << kNu << "\n"
-    // A light viscosity (as the tensile plate of verification/stability_contact): its damping of
-    // the swing is what the decay reports.
-    << "[artificial_viscosity]\nalpha = 0.1\nbeta = 0.0\n"
-    // Gray, Monaghan & Swift (2001) for elastic solids: epsilon 0.3, n 4.
-    << (artificial_stress ? "[artificial_stress]\nepsilon = 0.3\nn = 4.0\n" : "")
-    << "[clamp]\nmin = [-0.08, -0.25]\nmax = [0.0, 0.25]\n"
-    << "[[soil]]\nmaterial = \"plate\"\nspacing = " << dx << "\nrectangle = {min = [" << -kSL << ", " << -0.5 * kH
+    << "[artificial_viscosity]\nalpha = " << c.alpha << "\nbeta = 0.0\n";
+  if (c.on()) o << "[artificial_stress]\nepsilon = " << c.epsilon << "\nn = " << kN << "\n";
+  o << "[clamp]\nmin = [-0.08, -0.25]\nmax = [0.0, 0.25]\n"
+    << "[[soil]]\nmaterial = \"plate\"\nspacing = " << kH / c.per_h << "\nrectangle = {min = [" << -kSL << ", " << -0.5 * kH
     << "], max = [" << kL << ", " << 0.5 * kH << "]}\n";
   return o.str();
 }
 
-// The SPH plate's bending stiffness over the continuum's, from one tiny step of the bending field
-// v_x = x y (d v_x / dx = y): sigma_xx / (M y dt) per particle near mid-span (M the plane-strain
-// constrained modulus), weighted by y^2 as EI weights its fibres. Below 1 where the kernel support
-// is cut by the free faces (uncorrected SPH gradients): the Euler-Bernoulli period of a plate that
-// stiff is T / sqrt(ratio).
-double bending_stiffness_ratio(int per_h, Gradient g) {
-  const double dx = kH / per_h, dt = 1e-9;  // dt: sigma changes by 1e-9 of itself, far inside round-off of the ratio
-  std::ostringstream o;
-  o << "effects = [\"soil.elastic\"]\n[domain]\nmin = [-0.08, -0.25]\nmax = [0.3, 0.25]\n[time]\nend = " << dt
-    << "\ndt = " << dt << "\n[output]\nvtk = false\n" << kernel_section(g) << "[[materials]]\nname = \"plate\"\ndensity = " << kRho
-    << "\nyoung_modulus = " << kE << "\npoisson_ratio = " << kNu << "\n[[soil]]\nmaterial = \"plate\"\nspacing = " << dx
-    << "\nrectangle = {min = [" << -kSL << ", " << -0.5 * kH << "], max = [" << kL << ", " << 0.5 * kH << "]}\n";
-  Simulation sim(parse_scene(o.str(), "bending_stiffness.toml"));
+// The SPH plate's stiffness in its first mode, as the Rayleigh quotient of the beam's mode field:
+// sections stay plane and normal, v_x = -y f'(x), and the faces are free, sigma_yy = 0, so in plane
+// strain d_yy = -nu' d_xx, nu' = nu / (1 - nu), which v_y = f(x) + (nu'/2) y^2 f''(x) carries (with
+// a small shear rate (nu'/2) y^2 f'''); held in the clamp. One tiny step gives the SPH strain rate d
+// of that field at every particle; the quotient sum_a V_a d:C:d / sum_a m_a |v_a|^2 over the
+// continuum's, int [E' (y f'')^2 + G ((nu'/2) y^2 f''')^2] dA / int rho |v|^2 dA (E' = E / (1 - nu^2)),
+// is the squared frequency ratio for this field, and 1 / sqrt(ratio) the period factor the
+// discretisation brings. For the corrected gradient, whose mode is near the field, it is a close
+// estimate; for the plain one its spurious face strains (d_yy where the support is cut) put the
+// quotient above the continuum's and the plate relaxes into another shape (README).
+double rayleigh_stiffness(int per_h, Gradient g) {
+  const double dt = 1e-9;  // the step only evaluates d: the particles (|v| <= 1 m/s) move by 1e-9 m
+  Config c{per_h, g, kVfSmall, 0.0, 0.0, false};
+  Simulation sim(parse_scene(scene_text(c, dt, dt), "oscillating_plate_rayleigh.toml"));
   auto& soil = sim.state().soil;
-  for (std::size_t a = 0; a < soil.size(); ++a) soil.v[a] = Vec2(soil.x[a].x() * soil.x[a].y(), 0.0);
+  const ModeShape mode;
+  const double q = 0.5 * kNu / (1.0 - kNu);  // nu' / 2
+  double kinetic = 0;
+  for (std::size_t a = 0; a < soil.size(); ++a) {
+    const double x = soil.x[a].x(), y = soil.x[a].y();
+    soil.v[a] = x > 0.0 ? Vec2(-y * mode.df(x), mode.f(x) + q * y * y * mode.d2f(x)) : Vec2::Zero();
+    kinetic += soil.m[a] * soil.v[a].squaredNorm();
+  }
   sim.step();
-  const double M = kE * (1 - kNu) / ((1 + kNu) * (1 - 2 * kNu));
-  double num = 0, den = 0;
-  for (std::size_t a = 0; a < soil.size(); ++a)
-    if (std::abs(soil.x0[a].x() - 0.5 * kL) < 0.25 * kL) {  // mid-span, far from the root and the tip
-      const double y = soil.x0[a].y();
-      num += y * soil.s[a].xx / (M * dt);
-      den += y * y;
+  const double G = kE / (2.0 * (1.0 + kNu)), lambda = kE * kNu / ((1.0 + kNu) * (1.0 - 2.0 * kNu));
+  double strain = 0;
+  for (std::size_t a = 0; a < soil.size(); ++a) {
+    const StrainRate& d = soil.d[a];
+    const double tr = d.xx + d.yy;
+    strain += soil.m[a] / soil.rho[a] * (lambda * tr * tr + 2.0 * G * (d.xx * d.xx + d.yy * d.yy + 2.0 * d.xy * d.xy));
+  }
+  // The continuum's integrals: over y in closed form (int y^2 = H^3/12, int y^4 = H^5/80), over x
+  // by GSL's adaptive Gauss-Kronrod to 1e-12 relative.
+  std::unique_ptr<gsl_integration_workspace, decltype(&gsl_integration_workspace_free)> w(gsl_integration_workspace_alloc(200),
+                                                                                          &gsl_integration_workspace_free);
+  const auto integral = [&](const std::function<double(double)>& fn) {
+    gsl_function F{[](double x, void* p) { return (*static_cast<const std::function<double(double)>*>(p))(x); },
+                   const_cast<std::function<double(double)>*>(&fn)};
+    double r = 0, err = 0;
+    gsl_integration_qags(&F, 0.0, kL, 0.0, 1e-12, 200, w.get(), &r, &err);
+    return r;
+  };
+  const double y2 = std::pow(kH, 3) / 12.0, y4 = std::pow(kH, 5) / 80.0, E_p = kE / (1.0 - kNu * kNu);
+  const double strain_c =
+      integral([&](double x) { return E_p * y2 * std::pow(mode.d2f(x), 2) + G * q * q * y4 * std::pow(mode.d3f(x), 2); });
+  const double kinetic_c = kRho * integral([&](double x) {
+    const double f = mode.f(x), f2 = mode.d2f(x);
+    return y2 * std::pow(mode.df(x), 2) + kH * f * f + 2.0 * q * y2 * f * f2 + q * q * y4 * f2 * f2;
+  });
+  return (strain / kinetic) / (strain_c / kinetic_c);
+}
+
+// The artificial stress's long-wave effect. Its sum over a row of particles in a smooth tension
+// field does not vanish as the spacing shrinks: with f = W(r)/W(dx), the pairs' weight f^n in
+// sum_b m_b (R_a + R_b) f^n grad W_ab turns it, in the long-wave limit, into the divergence of
+// kappa rho^2 R = -kappa epsilon sigma_1 P_1, kappa = sum_b V_b f_ab^n (x_b - x_a)_x (grad_a W_ab)_x
+// over a lattice (kappa = 1 without the weight: the kernel's first moment). The tension side of the
+// plate bends as if its modulus were (1 - kappa epsilon) E; a section whose tension half is softer
+// by s has EI_eff / EI = 4 s / (1 + sqrt s)^2 (the bimodular beam), and the period grows by
+// 1 / sqrt of that. Independent of dx: it does not converge away.
+struct ArtificialStressBias {
+  double kappa = NAN, period_factor = NAN;
+};
+ArtificialStressBias artificial_stress_bias(double epsilon) {
+  const double dx = 1.0, h = Scene{}.h_over_dx * dx;
+  const CubicSpline W(h);
+  ArtificialStressBias b;
+  b.kappa = 0;
+  const int reach = static_cast<int>(std::ceil(W.support() / dx));
+  for (int i = -reach; i <= reach; ++i)
+    for (int j = -reach; j <= reach; ++j) {
+      const Vec2 xba(i * dx, j * dx);  // x_b - x_a
+      const double r = xba.norm();
+      if (r == 0.0 || r >= W.support()) continue;
+      const Vec2 grad_a = W.gradW(-xba);  // grad_a W_ab, x_ab = -x_ba
+      b.kappa += dx * dx * std::pow(W.W(r) / W.W(dx), kN) * xba.x() * grad_a.x();
     }
-  return num / den;
+  const double s = 1.0 - b.kappa * epsilon;
+  b.period_factor = 1.0 / std::sqrt(4.0 * s / std::pow(1.0 + std::sqrt(s), 2));
+  return b;
 }
 
-// The name of one run's files and series, e.g. H10_corrected_on.
-std::string run_tag(int per_h, double vf, bool artificial_stress, Gradient g) {
-  std::string tag = "H";  // appended piece by piece: "H" + std::string trips GCC 12's false -Wrestrict
-  tag += std::to_string(per_h);
-  tag += g == Gradient::corrected ? "_corrected" : "";
-  tag += vf == kVfLarge ? "_large" : "";
-  tag += artificial_stress ? "_on" : "_off";
-  return tag;
-}
-
-PlateRun plate_run(CaseResults& res, int per_h, double vf, bool artificial_stress, Gradient g) {
-  const double dx = kH / per_h, T = theory_period();
-  const std::string tag = run_tag(per_h, vf, artificial_stress, g);
+PlateRun plate_run(CaseResults& res, const Config& c) {
+  const double dx = kH / c.per_h, T = theory_period();
+  const std::string tag = c.tag();
   // 7 theory periods: the SPH plate swings up to ~1.3 times slower (README), and still completes 5.
-  const std::string text = scene_text(dx, artificial_stress, (kPeriods + 2.0) * T, g);
+  const std::string text = scene_text(c, (kPeriods + 2.0) * T);
   std::ofstream(res.file("scene_" + tag + ".toml")) << text;  // the initial velocity is set below
   Simulation sim(parse_scene(text, "oscillating_plate.toml"));
   auto& soil = sim.state().soil;
   // c0 = sqrt(K / rho), the bulk sound speed of Gray et al.; v_y = V_f c0 f(x) on the free part.
   const double c0 = std::sqrt(kE / (3.0 * (1.0 - 2.0 * kNu) * kRho));
+  const ModeShape mode;
   std::vector<std::size_t> tip;
   for (std::size_t a = 0; a < soil.size(); ++a) {
-    if (soil.x[a].x() > 0.0) soil.v[a] = Vec2(0.0, vf * c0 * mode_shape(soil.x[a].x()));
+    if (soil.x[a].x() > 0.0) soil.v[a] = Vec2(0.0, c.vf * c0 * mode.f(soil.x[a].x()));
     if (soil.x[a].x() > kL - dx) tip.push_back(a);  // the tip's column; its mean y is the deflection
   }
   PlateRun r;
@@ -179,20 +284,21 @@ PlateRun plate_run(CaseResults& res, int per_h, double vf, bool artificial_stres
     // Peak amplitude of the last complete half swing over the first's, per period.
     r.decay = std::pow(peaks.back() / peaks.front(), 2.0 / static_cast<double>(peaks.size() - 1));
   }
-  std::printf("  H/dx = %d, V_f = %g, %s gradient, artificial stress %s: %s; period %.5f s (theory %.5f s), "
-              "%d half periods, amplitude ratio per period %.4f, min pair distance / dx %.4f (first below 0.5 at %.4f s)\n",
-              per_h, vf, to_string(g), artificial_stress ? "on" : "off", r.status.c_str(), r.period, T, r.half_periods,
-              r.decay, r.min_ratio, r.t_below_half);
+  std::printf("  %s: %s; period %.5f s (Timoshenko %.5f s), %d half periods, amplitude ratio per period %.4f, "
+              "min pair distance / dx %.4f (first below 0.5 at %.4f s)\n",
+              c.label().c_str(), r.status.c_str(), r.period, T, r.half_periods, r.decay, r.min_ratio, r.t_below_half);
   std::fflush(stdout);
   return r;
 }
 
 // One plate configuration's metrics: judged (the requirement) or reported.
-void add_metrics(CaseResults& res, const PlateRun& r, const std::string& label, bool judged) {
+void add_metrics(CaseResults& res, const PlateRun& r, const Config& c) {
   const double T = theory_period();
-  // 5 %: the bound of the requirement; the clamp's root rotation and shear (Timoshenko) lengthen the
-  // period of a plate with H/L = 0.1 by ~1-2 % (README), the rest is for the SPH discretisation.
-  res.add({label + ": period", r.period, T, judged ? 0.05 : 0.0, "s", judged ? "Euler-Bernoulli (Gray et al. 2001)" : "reported",
+  const std::string label = c.label();
+  const bool judged = c.judged;
+  // 5 %: the bound of the requirement, against Timoshenko's period; the SPH's own errors (its
+  // stiffness in the mode, the artificial stress's bias, README) have to fit inside it.
+  res.add({label + ": period", r.period, T, judged ? 0.05 : 0.0, "s", judged ? "Timoshenko beam (analysis/timoshenko_beam)" : "reported",
            judged ? Check::relative : Check::info});
   res.add({label + ": half periods swung", static_cast<double>(r.half_periods), NAN, judged ? 2.0 * kPeriods : 0.0, "-",
            judged ? ">= 2 x 5 (README)" : "reported", judged ? Check::at_least : Check::info});
@@ -205,71 +311,80 @@ void add_metrics(CaseResults& res, const PlateRun& r, const std::string& label, 
   res.add({label + ": run completed", r.status == "completed" ? 1.0 : 0.0, NAN, 0, "-", r.status, Check::info});
 }
 
+// The runs: judged, the corrected gradient with the artificial stress at the judged resolutions;
+// reported, the plain gradient and the runs without the artificial stress at H/dx = 5 and 10, the
+// artificial stress's epsilon halved and quartered at H/dx = 10 (its bias), the light viscosity
+// at the finest judged resolution (the zigzag it lets grow), and the large swing at H/dx = 5.
+std::vector<Config> plate_configs(const std::vector<int>& judged) {
+  std::vector<Config> cs;
+  std::vector<int> finest_first = judged;  // the costliest, and the likeliest to go unstable, first
+  std::sort(finest_first.rbegin(), finest_first.rend());
+  for (int n : finest_first) cs.push_back({n, Gradient::corrected, kVfSmall, kEpsilon, kAlpha, true});
+  for (int n : {5, 10})
+    for (Gradient g : {Gradient::standard, Gradient::corrected})
+      for (double eps : {kEpsilon, 0.0}) {
+        const bool is_judged = g == Gradient::corrected && eps > 0 && std::find(judged.begin(), judged.end(), n) != judged.end();
+        if (!is_judged) cs.push_back({n, g, kVfSmall, eps, kAlpha, false});
+      }
+  for (double eps : {0.5 * kEpsilon, 0.25 * kEpsilon}) cs.push_back({10, Gradient::corrected, kVfSmall, eps, kAlpha, false});
+  cs.push_back({*std::max_element(judged.begin(), judged.end()), Gradient::corrected, kVfSmall, kEpsilon, kAlphaLight, false});
+  for (Gradient g : {Gradient::standard, Gradient::corrected})
+    for (double eps : {kEpsilon, 0.0}) cs.push_back({5, g, kVfLarge, eps, kAlpha, false});
+  return cs;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CaseResults res(argc, argv, "verification",
                   "With the artificial stress on, the SPH plate clamped at its root and set swinging in its first "
-                  "bending mode shall swing for at least 5 periods with a period within 5 % of Euler-Bernoulli "
+                  "bending mode shall swing for at least 5 periods with a period within 5 % of Timoshenko beam "
                   "theory at each of two resolutions, its minimum pair distance above 0.5 dx; the runs without it, "
                   "and with the plain SPH velocity gradient, are reported.");
   // Judged: the corrected velocity gradient at H/dx = 10 and 20 (--per-thickness N, repeatable, picks
-  // others). Reported: the plain gradient at 5 and 10, the corrected one at 5, each with and without
-  // the artificial stress, and the large swing at 5 (README).
+  // others).
   std::vector<int> judged;
   for (int i = 1; i + 1 < argc; ++i)
     if (std::string(argv[i]) == "--per-thickness") judged.push_back(std::stoi(argv[i + 1]));
   if (judged.empty()) judged = {10, 20};
   const double T = theory_period();
-  struct Config {
-    int per_h;
-    Gradient g;
-    double vf;
-    bool on, judged;
-  };
-  std::vector<Config> configs;
-  for (int n : {5, 10})
-    for (bool on : {true, false}) configs.push_back({n, Gradient::standard, kVfSmall, on, false});
-  for (int n : judged) configs.push_back({n, Gradient::corrected, kVfSmall, true, true});
-  for (int n : {5, 10})  // the corrected gradient without the artificial stress, where affordable
-    if (n <= judged.front()) configs.push_back({n, Gradient::corrected, kVfSmall, false, false});
-  if (std::find(judged.begin(), judged.end(), 5) == judged.end())
-    configs.push_back({5, Gradient::corrected, kVfSmall, true, false});
-  for (Gradient g : {Gradient::standard, Gradient::corrected})
-    for (bool on : {true, false}) configs.push_back({5, g, kVfLarge, on, false});
-
-  nlohmann::json table = nlohmann::json::array();
-  for (const Config& c : configs) {
-    const PlateRun r = plate_run(res, c.per_h, c.vf, c.on, c.g);
-    std::string label = c.on ? "with artificial stress" : "without artificial stress";
-    label += c.g == Gradient::corrected ? ", corrected gradient" : ", plain gradient";
-    label += " [H/dx = " + std::to_string(c.per_h) + (c.vf == kVfLarge ? ", V_f = 0.05]" : "]");
-    add_metrics(res, r, label, c.judged);
-    table.push_back({{"per_thickness", c.per_h}, {"gradient", to_string(c.g)}, {"V_f", c.vf}, {"artificial_stress", c.on},
-                     {"judged", c.judged}, {"period", r.period}, {"theory", T}, {"decay", r.decay},
-                     {"min_ratio", r.min_ratio}, {"half_periods", r.half_periods}, {"status", r.status}});
-  }
+  res.add({"Timoshenko period", T, NAN, 0, "s", "analysis/timoshenko_beam, Cowper's kappa", Check::info});
+  res.add({"Euler-Bernoulli period", euler_bernoulli_period(), NAN, 0, "s", "closed form", Check::info});
+  // What the period is made of (first: they take a step each): the discretisation's stiffness in
+  // the mode and the artificial stress's bias (README, "Where the period comes from").
   std::vector<int> stiffness_levels = {5, 10};
   for (int n : judged)
     if (std::find(stiffness_levels.begin(), stiffness_levels.end(), n) == stiffness_levels.end()) stiffness_levels.push_back(n);
   for (int n : stiffness_levels)
     for (Gradient g : {Gradient::standard, Gradient::corrected}) {
       const std::string at = std::string(" (") + to_string(g) + " gradient) [H/dx = " + std::to_string(n) + "]";
-      const double stiffness = bending_stiffness_ratio(n, g);
-      res.add({"SPH bending stiffness / continuum's" + at, stiffness, NAN, 0, "-", "v_x = x y, one step", Check::info});
-      res.add({"Euler-Bernoulli period at the SPH bending stiffness" + at, T / std::sqrt(stiffness), NAN, 0, "s",
-               "T / sqrt(ratio)", Check::info});
+      const double q = rayleigh_stiffness(n, g);
+      std::printf("  Rayleigh quotient%s: %.4f (period factor %.4f)\n", at.c_str(), q, 1.0 / std::sqrt(q));
+      res.add({"Rayleigh quotient of the first mode over the continuum's" + at, q, NAN, 0, "-",
+               "one step of the mode field", Check::info});
+      res.add({"period factor of that stiffness" + at, 1.0 / std::sqrt(q), NAN, 0, "-", "1 / sqrt(quotient)", Check::info});
     }
+  const ArtificialStressBias bias = artificial_stress_bias(kEpsilon);
+  std::printf("  artificial stress: kappa %.4f, predicted period factor %.4f\n", bias.kappa, bias.period_factor);
+  res.add({"artificial stress: kappa (weight of the nearest pairs)", bias.kappa, NAN, 0, "-", "lattice sum", Check::info});
+  res.add({"artificial stress: predicted period factor (epsilon 0.3)", bias.period_factor, NAN, 0, "-",
+           "bimodular section, 1 - kappa epsilon on the tension side", Check::info});
+  const std::vector<Config> configs = plate_configs(judged);
+  nlohmann::json table = nlohmann::json::array();
+  for (const Config& c : configs) {
+    const PlateRun r = plate_run(res, c);
+    add_metrics(res, r, c);
+    table.push_back({{"per_thickness", c.per_h}, {"gradient", to_string(c.g)}, {"V_f", c.vf}, {"epsilon", c.epsilon},
+                     {"alpha", c.alpha}, {"judged", c.judged}, {"period", r.period}, {"theory", T}, {"decay", r.decay},
+                     {"min_ratio", r.min_ratio}, {"half_periods", r.half_periods}, {"status", r.status}});
+  }
   res.extra()["runs"] = table;
   nlohmann::json plots = nlohmann::json::array();
   for (const Config& c : configs) {
     if (c.vf == kVfLarge && c.g == Gradient::corrected) continue;
-    const std::string tag = run_tag(c.per_h, c.vf, c.on, c.g);
     const std::string what = c.vf == kVfLarge ? "minimum pair distance" : "tip deflection";
-    plots.push_back({{"title", "oscillating plate H/dx = " + std::to_string(c.per_h) + ", " + to_string(c.g) +
-                                   " gradient" + (c.vf == kVfLarge ? ", V_f = 0.05" : "") + ", artificial stress " +
-                                   (c.on ? "on" : "off") + ": " + what},
-                     {"series", "plate_" + tag}, {"x", "t"},
+    plots.push_back({{"title", "oscillating plate " + c.label() + ": " + what},
+                     {"series", "plate_" + c.tag()}, {"x", "t"},
                      {"y", {c.vf == kVfLarge ? "min_pair_over_dx" : "tip_y_m"}}, {"xlabel", "t [s]"},
                      {"ylabel", c.vf == kVfLarge ? "min pair distance / dx" : "tip y [m]"}, {"logx", false}, {"logy", false}});
   }
