@@ -54,6 +54,7 @@ int rhs(double, const double y[], double dy[], void* p) {
 struct Shooting {
   Model model;
   double length;
+  bool failed = false;  // an integration failed (reported after GSL returns: no throw through its C code)
 };
 
 // The free-end conditions at x = L of the two solutions that start clamped: (moment, shear) of the
@@ -71,8 +72,10 @@ double free_end_determinant(double omega, void* p) {
     y[start == 0 ? (s.model.rigid_shear() ? 2 : 1) : 3] = 1.0;
     double x = 0;
     gsl_odeiv2_driver_reset(d.get());
-    if (gsl_odeiv2_driver_apply(d.get(), &x, s.length, y.data()) != GSL_SUCCESS)
-      throw InputError("timoshenko_omega: the ODE integration failed at omega = " + std::to_string(omega));
+    if (gsl_odeiv2_driver_apply(d.get(), &x, s.length, y.data()) != GSL_SUCCESS) {
+      s.failed = true;
+      return std::nan("");
+    }
     if (s.model.rigid_shear()) {
       end[start] = {y[2], s.model.EI * y[3] + s.model.rhoI * s.model.omega2 * y[1]};  // moment, shear force
     } else {
@@ -99,14 +102,24 @@ double timoshenko_omega(const Beam& b, bool rotary_inertia) {
               rotary_inertia ? b.density * I : 0.0},
              b.length};
   // Shear and rotary inertia only lower the frequency: scan up from 0.05 omega_EB to the first sign
-  // change (the second mode lies above 6 omega_EB; the scan may pass omega_EB by a step, where
-  // the limit case has its root), then refine with Brent to 1e-13 relative.
+  // change (the second mode lies near 5.9 omega_EB; the scan may pass omega_EB by a step, where
+  // the limit case has its root), then refine with Brent to 1e-13 relative. GSL's error handler
+  // is off: a failure comes back as a status and is thrown here.
+  gsl_error_handler_t* old_handler = gsl_set_error_handler_off();
+  struct Restore {
+    gsl_error_handler_t* h;
+    ~Restore() { gsl_set_error_handler(h); }
+  } restore{old_handler};
+  const auto fail = [&](const std::string& why) { throw InputError("timoshenko_omega: " + why); };
   gsl_function f{free_end_determinant, &s};
   double lo = 0.05 * omega_eb, f_lo = free_end_determinant(lo, &s), hi = lo;
   for (;;) {
+    if (s.failed) fail("the ODE integration failed at omega = " + std::to_string(lo));
+    if (f_lo == 0.0) return lo;
     hi = lo + 0.01 * omega_eb;
-    if (hi > 1.05 * omega_eb) throw InputError("timoshenko_omega: no root below the Euler-Bernoulli frequency");
+    if (hi > 1.05 * omega_eb) fail("no root below the Euler-Bernoulli frequency");
     const double f_hi = free_end_determinant(hi, &s);
+    if (s.failed) fail("the ODE integration failed at omega = " + std::to_string(hi));
     if ((f_lo > 0) != (f_hi > 0)) break;
     lo = hi;
     f_lo = f_hi;
@@ -115,12 +128,13 @@ double timoshenko_omega(const Beam& b, bool rotary_inertia) {
                                                                               &gsl_root_fsolver_free);
   gsl_root_fsolver_set(solver.get(), &f, lo, hi);
   for (int i = 0; i < 200; ++i) {
-    gsl_root_fsolver_iterate(solver.get());
+    const int status = gsl_root_fsolver_iterate(solver.get());
+    if (status != GSL_SUCCESS || s.failed) fail(std::string("Brent's iteration failed: ") + gsl_strerror(status));
     lo = gsl_root_fsolver_x_lower(solver.get());
     hi = gsl_root_fsolver_x_upper(solver.get());
-    if (gsl_root_test_interval(lo, hi, 0.0, 1e-13) == GSL_SUCCESS) break;
+    if (gsl_root_test_interval(lo, hi, 0.0, 1e-13) == GSL_SUCCESS) return gsl_root_fsolver_root(solver.get());
   }
-  return gsl_root_fsolver_root(solver.get());
+  throw InputError("timoshenko_omega: Brent's iteration did not converge to 1e-13 in 200 steps");
 }
 
 }  // namespace sph::analysis

@@ -3,7 +3,7 @@ target_link_libraries(case_oscillating_plate PRIVATE sphcore vv_warnings)
 # Full tier: ~63 min on two threads (H/dx = 20 is most of it). Known deviations (README "Known
 # deviation"): at H/dx = 10 the period is 9.3 % above Timoshenko's (the discretisation's stiffness
 # and the artificial stress's bias, each measured); at H/dx = 20 the period is within 3.7 %, but
-# the compressed side's zero-energy zigzag closes a pair below 0.5 dx after 6.3 periods.
+# the compressed side's zero-energy zigzag closes a pair below 0.5 dx after 6.4 periods.
 vv_add_case(oscillating_plate COMMAND case_oscillating_plate KIND verification TIER full TIMEOUT 5400
             KNOWN_DEVIATIONS "with artificial stress, corrected gradient [H/dx = 10]: period"
                              "with artificial stress, corrected gradient [H/dx = 20]: min pair distance / dx")

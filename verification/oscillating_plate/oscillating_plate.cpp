@@ -4,12 +4,14 @@
 // pair distance, and what the period is made of (README.md here: requirement, reference, tolerances).
 #include "../common/run_status.hpp"
 #include "analysis/timoshenko_beam.hpp"
+#include "core/error.hpp"
 #include "io/results.hpp"
 #include "kernel/cubic_spline.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
 
 #include <Eigen/Dense>
+#include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 
 #include <algorithm>
@@ -48,7 +50,7 @@ analysis::Beam beam() {
   return {kL, kH, kRho, kE / (1.0 - kNu * kNu), kE / (2.0 * (1.0 + kNu)), analysis::cowper_rectangle(kNu)};
 }
 double euler_bernoulli_period() { return 2.0 * std::numbers::pi / analysis::euler_bernoulli_omega(beam()); }
-// The reference: Timoshenko (shear and rotary inertia), 0.96 % longer than Euler-Bernoulli here.
+// The reference: Timoshenko (shear and rotary inertia), 0.94 % longer than Euler-Bernoulli here.
 double theory_period() { return 2.0 * std::numbers::pi / analysis::timoshenko_omega(beam()); }
 
 // The first mode f(x) = M (cos kx - cosh kx) - N (sin kx - sinh kx), M = sin kL + sinh kL,
@@ -65,10 +67,6 @@ struct ModeShape {
   double d2f(double x) const {
     const double u = x / kL;
     return s * s / (kL * kL) * (-M * (std::cos(s * u) + std::cosh(s * u)) + N * (std::sin(s * u) + std::sinh(s * u))) / scale;
-  }
-  double d3f(double x) const {
-    const double u = x / kL;
-    return std::pow(s / kL, 3) * (M * (std::sin(s * u) - std::sinh(s * u)) + N * (std::cos(s * u) + std::cosh(s * u))) / scale;
   }
 };
 
@@ -141,27 +139,28 @@ std::string scene_text(const Config& c, double end, double fixed_dt = 0.0) {
   return o.str();
 }
 
-// The SPH plate's stiffness in its first mode, as the Rayleigh quotient of the beam's mode field:
-// sections stay plane and normal, v_x = -y f'(x), and the faces are free, sigma_yy = 0, so in plane
-// strain d_yy = -nu' d_xx, nu' = nu / (1 - nu), which v_y = f(x) + (nu'/2) y^2 f''(x) carries (with
-// a small shear rate (nu'/2) y^2 f'''); held in the clamp. One tiny step gives the SPH strain rate d
-// of that field at every particle; the quotient sum_a V_a d:C:d / sum_a m_a |v_a|^2 over the
-// continuum's, int [E' (y f'')^2 + G ((nu'/2) y^2 f''')^2] dA / int rho |v|^2 dA (E' = E / (1 - nu^2)),
-// is the squared frequency ratio for this field, and 1 / sqrt(ratio) the period factor the
-// discretisation brings. For the corrected gradient, whose mode is near the field, it is a close
-// estimate; for the plain one its spurious face strains (d_yy where the support is cut) put the
-// quotient above the continuum's and the plate relaxes into another shape (README).
+// The SPH plate's stiffness in its first mode, as the Rayleigh quotient of the beam's mode field
+// with sections plane and normal: v_y = f(x), v_x = -y f'(x) on the free part, zero in the clamp
+// (continuous there: f(0) = f'(0) = 0), so the strain rate is d_xx = -y f'' alone. One tiny step
+// gives the SPH strain rate d of that field at every particle; the quotient
+// sum_a V_a d:C:d / sum_a m_a |v_a|^2 over the continuum's, M (H^3/12) int f''^2 dx /
+// (rho int (H f^2 + H^3/12 f'^2) dx) (M = lambda + 2G: the field has d_yy = 0), is the squared
+// frequency ratio for this field, and 1 / sqrt(ratio) the period factor the discretisation brings.
+// The field is a trial field, the same on both sides: the free faces' Poisson contraction
+// (sigma_yy = 0) is left out so that it stays continuous at the held particles. For the corrected
+// gradient, whose mode is near the field, the factor is a close estimate; for the plain one its
+// spurious face strains (d_yy where the support is cut) put the quotient above the continuum's and
+// the plate relaxes into another shape (README).
 double rayleigh_stiffness(int per_h, Gradient g) {
   const double dt = 1e-9;  // the step only evaluates d: the particles (|v| <= 1 m/s) move by 1e-9 m
   Config c{per_h, g, kVfSmall, 0.0, 0.0, false};
   Simulation sim(parse_scene(scene_text(c, dt, dt), "oscillating_plate_rayleigh.toml"));
   auto& soil = sim.state().soil;
   const ModeShape mode;
-  const double q = 0.5 * kNu / (1.0 - kNu);  // nu' / 2
   double kinetic = 0;
   for (std::size_t a = 0; a < soil.size(); ++a) {
     const double x = soil.x[a].x(), y = soil.x[a].y();
-    soil.v[a] = x > 0.0 ? Vec2(-y * mode.df(x), mode.f(x) + q * y * y * mode.d2f(x)) : Vec2::Zero();
+    soil.v[a] = x > 0.0 ? Vec2(-y * mode.df(x), mode.f(x)) : Vec2::Zero();
     kinetic += soil.m[a] * soil.v[a].squaredNorm();
   }
   sim.step();
@@ -172,24 +171,23 @@ double rayleigh_stiffness(int per_h, Gradient g) {
     const double tr = d.xx + d.yy;
     strain += soil.m[a] / soil.rho[a] * (lambda * tr * tr + 2.0 * G * (d.xx * d.xx + d.yy * d.yy + 2.0 * d.xy * d.xy));
   }
-  // The continuum's integrals: over y in closed form (int y^2 = H^3/12, int y^4 = H^5/80), over x
-  // by GSL's adaptive Gauss-Kronrod to 1e-12 relative.
+  // The continuum's integrals: over y in closed form (int y^2 dy = H^3/12), over x by GSL's
+  // adaptive Gauss-Kronrod to 1e-12 relative (GSL's error handler off: a failure is thrown here).
+  gsl_error_handler_t* old_handler = gsl_set_error_handler_off();
   std::unique_ptr<gsl_integration_workspace, decltype(&gsl_integration_workspace_free)> w(gsl_integration_workspace_alloc(200),
                                                                                           &gsl_integration_workspace_free);
   const auto integral = [&](const std::function<double(double)>& fn) {
     gsl_function F{[](double x, void* p) { return (*static_cast<const std::function<double(double)>*>(p))(x); },
                    const_cast<std::function<double(double)>*>(&fn)};
     double r = 0, err = 0;
-    gsl_integration_qags(&F, 0.0, kL, 0.0, 1e-12, 200, w.get(), &r, &err);
+    if (gsl_integration_qags(&F, 0.0, kL, 0.0, 1e-12, 200, w.get(), &r, &err) != GSL_SUCCESS) r = NAN;
     return r;
   };
-  const double y2 = std::pow(kH, 3) / 12.0, y4 = std::pow(kH, 5) / 80.0, E_p = kE / (1.0 - kNu * kNu);
-  const double strain_c =
-      integral([&](double x) { return E_p * y2 * std::pow(mode.d2f(x), 2) + G * q * q * y4 * std::pow(mode.d3f(x), 2); });
-  const double kinetic_c = kRho * integral([&](double x) {
-    const double f = mode.f(x), f2 = mode.d2f(x);
-    return y2 * std::pow(mode.df(x), 2) + kH * f * f + 2.0 * q * y2 * f * f2 + q * q * y4 * f2 * f2;
-  });
+  const double y2 = std::pow(kH, 3) / 12.0;
+  const double strain_c = (lambda + 2.0 * G) * y2 * integral([&](double x) { return std::pow(mode.d2f(x), 2); });
+  const double kinetic_c = kRho * integral([&](double x) { return kH * std::pow(mode.f(x), 2) + y2 * std::pow(mode.df(x), 2); });
+  gsl_set_error_handler(old_handler);
+  if (!std::isfinite(strain_c) || !std::isfinite(kinetic_c)) throw InputError("rayleigh_stiffness: the continuum's quadrature failed");
   return (strain / kinetic) / (strain_c / kinetic_c);
 }
 
@@ -198,7 +196,7 @@ double rayleigh_stiffness(int per_h, Gradient g) {
 // sum_b m_b (R_a + R_b) f^n grad W_ab turns it, in the long-wave limit, into the divergence of
 // kappa rho^2 R = -kappa epsilon sigma_1 P_1, kappa = sum_b V_b f_ab^n (x_b - x_a)_x (grad_a W_ab)_x
 // over a lattice (kappa = 1 without the weight: the kernel's first moment). The tension side of the
-// plate bends as if its modulus were (1 - kappa epsilon) E; a section whose tension half is softer
+// plate bends as if its modulus were (1 - kappa epsilon) E; a section whose tension side is softer
 // by s has EI_eff / EI = 4 s / (1 + sqrt s)^2 (the bimodular beam), and the period grows by
 // 1 / sqrt of that. Independent of dx: it does not converge away.
 struct ArtificialStressBias {
@@ -369,6 +367,10 @@ int main(int argc, char** argv) {
   res.add({"artificial stress: kappa (weight of the nearest pairs)", bias.kappa, NAN, 0, "-", "lattice sum", Check::info});
   res.add({"artificial stress: predicted period factor (epsilon 0.3)", bias.period_factor, NAN, 0, "-",
            "bimodular section, 1 - kappa epsilon on the tension side", Check::info});
+  // --stiffness-only: the theory and the two measurements above (seconds), without the runs.
+  bool stiffness_only = false;
+  for (int i = 1; i < argc; ++i) stiffness_only = stiffness_only || std::string(argv[i]) == "--stiffness-only";
+  if (stiffness_only) return res.write();
   const std::vector<Config> configs = plate_configs(judged);
   nlohmann::json table = nlohmann::json::array();
   for (const Config& c : configs) {
