@@ -145,6 +145,12 @@ double metric_value(const nlohmann::json& results, const std::string& name) {
   return NAN;
 }
 
+bool has_flag(int argc, char** argv, const std::string& flag) {
+  for (int i = 1; i < argc; ++i)
+    if (flag == argv[i]) return true;
+  return false;
+}
+
 std::string format_number(double value, const char* format) {
   char b[64];
   std::snprintf(b, sizeof b, format, value);

@@ -74,4 +74,7 @@ double metric_value(const nlohmann::json& results, const std::string& name);
 // One number as text with a printf format (a cell of a review table, a note).
 std::string format_number(double value, const char* format);
 
+// Whether a case program's command line holds the switch `flag` (e.g. "--full").
+bool has_flag(int argc, char** argv, const std::string& flag);
+
 }  // namespace sph

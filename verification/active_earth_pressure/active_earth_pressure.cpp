@@ -209,10 +209,9 @@ Outcome run(const Config& c, const std::string& csv_path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool full = false;
+  const bool full = has_flag(argc, argv, "--full");
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--full") full = true;
     // --explore MODEL ROUGH(0/1) STEPPED(0/1) DX SPEED TRAVEL [free]: one run, printed (not a case run).
     if (a == "--explore" && i + 6 < argc) {
       Config c;

@@ -64,8 +64,7 @@ Rest run(const std::string& model, double base_spacing, double t0, double t1) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool full = false;
-  for (int i = 1; i < argc; ++i) full = full || std::string(argv[i]) == "--full";
+  const bool full = has_flag(argc, argv, "--full");
   // Full: the window 0.5-2 s on both base spacings; quick: 0.1-0.3 s on the incommensurate base
   // (the six-block scene's), with the same bound.
   const double t0 = full ? 0.5 : 0.1, t1 = full ? 2.0 : 0.3;

@@ -113,8 +113,7 @@ Comparison run(const Motion& m, const std::string& model, const vv::BlockMateria
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool full = false;
-  for (int i = 1; i < argc; ++i) full = full || std::string(argv[i]) == "--full";
+  const bool full = has_flag(argc, argv, "--full");
   CaseResults res(argc, argv, "verification",
                   "A block on a shaken base with Coulomb friction mu = 0.6 shall slide relative to the base as Newmark's "
                   "rigid-plastic block: the permanent displacement and the displacement history within 2 % of the "

@@ -368,9 +368,7 @@ int main(int argc, char** argv) {
   res.add({"artificial stress: predicted period factor (epsilon 0.3)", bias.period_factor, NAN, 0, "-",
            "bimodular section, 1 - kappa epsilon on the tension side", Check::info});
   // --stiffness-only: the theory and the two measurements above (seconds), without the runs.
-  bool stiffness_only = false;
-  for (int i = 1; i < argc; ++i) stiffness_only = stiffness_only || std::string(argv[i]) == "--stiffness-only";
-  if (stiffness_only) return res.write();
+  if (has_flag(argc, argv, "--stiffness-only")) return res.write();
   const std::vector<Config> configs = plate_configs(judged);
   nlohmann::json table = nlohmann::json::array();
   for (const Config& c : configs) {

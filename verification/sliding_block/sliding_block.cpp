@@ -127,8 +127,7 @@ int main(int argc, char** argv) {
                   "(distance error < 2 % when tan(theta) - mu >= 0.1) and shall not creep (< 1e-6 m over 1 s after 0.1 s "
                   "of settling) when tan(theta) < mu - 0.05; on a flat plane it shall stop after v0^2/(2 mu g).");
   gsl_set_error_handler_off();
-  bool full = false;
-  for (int i = 1; i < argc; ++i) full = full || std::string(argv[i]) == "--full";
+  const bool full = has_flag(argc, argv, "--full");
   const std::string src = "Newton's law with Coulomb friction (derived, README)";
   // The base spacing 0.005/1.618: incommensurate with the block's, so the bottom particles meet
   // the base bumps in every phase (see README: the commensurate choice interlocks).

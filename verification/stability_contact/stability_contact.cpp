@@ -357,11 +357,9 @@ void tensile_instability(CaseResults& res, bool) {
 
 int main(int argc, char** argv) {
   std::string which;
-  bool full = false;
-  for (int i = 1; i < argc; ++i) {
-    if (i + 1 < argc && std::string(argv[i]) == "--which") which = argv[i + 1];
-    full = full || std::string(argv[i]) == "--full";
-  }
+  const bool full = has_flag(argc, argv, "--full");
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--which") which = argv[i + 1];
   const std::map<std::string, std::pair<std::string, void (*)(CaseResults&, bool)>> cases = {
       {"stiff_stack", {"Six aluminium blocks (69 GPa) stacked on a fixed base against a fixed stopper shall rest (1 s full, 0.2 s quick) "
                        "under gravity without blow-up, with block drift under 1e-4 m and bounded energy.", stiff_stack}},
