@@ -51,7 +51,11 @@ analysis::Beam beam() {
 }
 double euler_bernoulli_period() { return 2.0 * std::numbers::pi / analysis::euler_bernoulli_omega(beam()); }
 // The reference: Timoshenko (shear and rotary inertia), 0.94 % longer than Euler-Bernoulli here.
-double theory_period() { return 2.0 * std::numbers::pi / analysis::timoshenko_omega(beam()); }
+// Solved once (a shooting root search): every run and metric reads it.
+double theory_period() {
+  static const double period = 2.0 * std::numbers::pi / analysis::timoshenko_omega(beam());
+  return period;
+}
 
 // The first mode f(x) = M (cos kx - cosh kx) - N (sin kx - sinh kx), M = sin kL + sinh kL,
 // N = cos kL + cosh kL, scaled so f(L) = 1, and its derivatives in x.
@@ -96,8 +100,8 @@ struct Config {
     t += std::to_string(per_h);
     t += g == Gradient::corrected ? "_corrected" : "";
     t += vf == kVfLarge ? "_large" : "";
-    if (on() && epsilon != kEpsilon) t += "_eps" + number(epsilon);
-    if (alpha != kAlpha) t += "_alpha" + number(alpha);
+    if (on() && epsilon != kEpsilon) t += "_eps" + format_number(epsilon, "%g");
+    if (alpha != kAlpha) t += "_alpha" + format_number(alpha, "%g");
     t += on() ? "_on" : "_off";
     return t;
   }
@@ -106,14 +110,9 @@ struct Config {
     l += g == Gradient::corrected ? ", corrected gradient [H/dx = " : ", plain gradient [H/dx = ";
     l += std::to_string(per_h);
     if (vf == kVfLarge) l += ", V_f = 0.05";
-    if (on() && epsilon != kEpsilon) l += ", epsilon = " + number(epsilon);
-    if (alpha != kAlpha) l += ", alpha = " + number(alpha);
+    if (on() && epsilon != kEpsilon) l += ", epsilon = " + format_number(epsilon, "%g");
+    if (alpha != kAlpha) l += ", alpha = " + format_number(alpha, "%g");
     return l + "]";
-  }
-  static std::string number(double v) {
-    std::ostringstream o;
-    o << v;
-    return o.str();
   }
 };
 
