@@ -18,6 +18,7 @@
 #include "soil/artificial_viscosity.hpp"
 #include "soil/continuum.hpp"
 #include "soil/drucker_prager_law.hpp"
+#include "soil/hourglass_control.hpp"
 
 namespace sph {
 
@@ -47,6 +48,10 @@ const std::map<std::string, EffectEntry>& effect_registry() {
       {"stabilisation.artificial_stress",
        {"Monaghan / Gray et al. artificial stress against tensile instability, part of C_ab of eq. 2",
         {"artificial_stress"}, make<ArtificialStress>}},
+      {"stabilisation.hourglass",
+       {"hourglass control of Zhang et al. 2024: time-integrated penalty on the pair velocity the gradient "
+        "does not explain (elastic soil, corrected gradient)",
+        {"hourglass"}, make<HourglassControl>}},
       {"damping", {"viscous damping for settling phases", {"damping"}, make<Damping>}},
       {"rigid_bodies", {"rigid blocks and walls of boundary particles, eqs 14-18 ([[bodies]])", {"bodies"},
                         make<RigidBodiesEffect>}},
