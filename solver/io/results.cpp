@@ -76,6 +76,22 @@ CaseResults::CaseResults(int argc, char** argv, std::string kind, std::string re
   std::filesystem::create_directories(dir_);
 }
 
+std::vector<double> CaseResults::option_values(int argc, char** argv, const std::string& flag, const Range& range,
+                                               bool integer) const {
+  std::vector<double> values;
+  for (int i = 1; i < argc; ++i) {
+    if (flag != argv[i]) continue;
+    const std::string v = i + 1 < argc ? argv[++i] : "";
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end != '\0' || !range.contains(x) || (integer && x != std::round(x)))
+      usage_exit(argv[0], kind_, requirement_,
+                 flag + " '" + v + "': " + (integer ? "an integer " : "a number ") + range.describe());
+    values.push_back(x);
+  }
+  return values;
+}
+
 std::string CaseResults::file(const std::string& basename) const {
   const auto d = std::filesystem::path(dir_) / name_;
   std::filesystem::create_directories(d);

@@ -3,6 +3,8 @@
 // and the audit read. Schema: {"case", "kind", "requirement", "passed", "wall_time_s", "effects",
 // "effect_seconds", "parameters", "metrics": [{"name","value","reference","tolerance","unit",
 // "source","check","passed"}], "series": {name: csv file}, "notes": [...]}.
+#include "scene/range.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <chrono>
@@ -48,6 +50,12 @@ class CaseResults {
   void effects(const std::vector<std::string>& names, const nlohmann::json& seconds);
   void note(const std::string& text);
   nlohmann::json& extra() { return extra_; }  // free-form fields (tables, parameters)
+
+  // Every value given to a case option `flag` (e.g. --per-thickness 20, repeatable), each a number
+  // in `range` (an integer when `integer`); a value that is missing, not such a number or out of
+  // range ends the program with the usage and status 2, naming the option, the value and the range.
+  std::vector<double> option_values(int argc, char** argv, const std::string& flag, const Range& range,
+                                    bool integer = false) const;
 
   bool passed() const;
   // Writes <dir>/<case>.json atomically and prints a one-line verdict per metric. Returns 0: a case

@@ -3,6 +3,7 @@
 // knows the file, the table's path and each node's line, so every error names file:line, the key,
 // the value, its unit and what is allowed. finish() rejects keys nobody asked for (typos).
 #include "core/particles.hpp"
+#include "scene/range.hpp"
 
 #include <toml++/toml.h>
 
@@ -13,17 +14,6 @@
 #include <vector>
 
 namespace sph {
-
-struct Range {
-  double lo = -std::numeric_limits<double>::infinity();
-  double hi = std::numeric_limits<double>::infinity();
-  bool lo_open = false, hi_open = false;
-  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
-  static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
-  static Range any() { return {}; }
-  bool contains(double x) const;
-  std::string describe() const;
-};
 
 class Keys {
  public:

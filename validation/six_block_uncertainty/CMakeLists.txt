@@ -46,5 +46,5 @@ endforeach()
 # the design an error naming the allowed range, both without running a wall.
 add_test(NAME cli.six_block_sample_usage COMMAND sh -c "$<TARGET_FILE:case_six_block_sample> --help | grep -q 'usage:' && \
   { $<TARGET_FILE:case_six_block_sample> --case x --results . --sample x 2> err_sample.txt; rc=$?; cat err_sample.txt; test $rc -eq 2; } && \
-  grep -q 'must be an integer in \\[0, ${kSamples})' err_sample.txt")
+  grep -qF -- '--sample' err_sample.txt && grep -qF 'an integer in [0, ${kSamples})' err_sample.txt")
 set_tests_properties(cli.six_block_sample_usage PROPERTIES LABELS "unit;quick")

@@ -16,26 +16,21 @@ int main(int argc, char** argv) {
   CaseResults res(argc, argv, "validation",
                   "One Latin-hypercube point of the six-block input-uncertainty study: the coarse model shall run to "
                   "rest without a guard stop; its run-out is gathered by six_block_uncertainty.");
-  long index = -1;
-  std::string contact, sample_text = "(none)";
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (std::string(argv[i]) == "--sample") {
-      sample_text = argv[i + 1];
-      char* end = nullptr;
-      index = std::strtol(argv[i + 1], &end, 10);
-      if (end == argv[i + 1] || *end != '\0') index = -1;
-    }
-    if (std::string(argv[i]) == "--contact") contact = argv[i + 1];
-  }
-  if (index < 0 || index >= wall::kSamples) {
-    std::fprintf(stderr, "six_block_sample: --sample must be an integer in [0, %d), got %s\n", wall::kSamples, sample_text.c_str());
+  const std::vector<double> sample =
+      res.option_values(argc, argv, "--sample", {0.0, static_cast<double>(wall::kSamples), false, true}, true);
+  if (sample.size() != 1) {
+    std::fprintf(stderr, "six_block_sample: give one --sample, an integer in [0, %d)\n", wall::kSamples);
     return 2;
   }
+  const auto index = static_cast<std::size_t>(sample.front());
+  std::string contact;
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--contact") contact = argv[i + 1];
   if (!contact.empty() && contact != "particles" && contact != "surface") {
     std::fprintf(stderr, "six_block_sample: --contact must be particles or surface, got '%s'\n", contact.c_str());
     return 2;
   }
-  const auto point = wall::latin_hypercube(wall::kSamples, wall::kSeed)[static_cast<std::size_t>(index)];
+  const auto point = wall::latin_hypercube(wall::kSamples, wall::kSeed)[index];
   // A point with weaker inputs can move the wall for longer than the nominal 2 s window (point 6 of
   // this design was still moving at 2.1 s with its wall 2.7 cm further out): 6 s after the release.
   wall::Options options;

@@ -7,7 +7,8 @@ target_include_directories(vv_mutants PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJE
 target_link_libraries(vv_mutants PUBLIC tomlplusplus::tomlplusplus PRIVATE vv_warnings)
 
 add_executable(vv_mutate vv_mutate.cpp ${PROJECT_SOURCE_DIR}/solver/io/results.cpp
-               ${PROJECT_SOURCE_DIR}/solver/io/atomic_file.cpp ${PROJECT_SOURCE_DIR}/solver/scene/cfl_override.cpp)
+               ${PROJECT_SOURCE_DIR}/solver/io/atomic_file.cpp ${PROJECT_SOURCE_DIR}/solver/scene/cfl_override.cpp
+               ${PROJECT_SOURCE_DIR}/solver/scene/range.cpp)
 target_link_libraries(vv_mutate PRIVATE vv_mutants vv_reportlib nlohmann_json::nlohmann_json vv_warnings)
 
 # Label mutate_runner: `./vv mutate` leaves these out of the runs it makes, since in its scratch tree

@@ -80,10 +80,8 @@ int main(int argc, char** argv) {
                   "The solver shall reject every malformed or impossible scene with a clear message naming "
                   "the place, and never crash or hang, on randomly mutated scenes.");
   double seconds = 20, max_inputs = 400;
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (std::string(argv[i]) == "--seconds") seconds = std::stod(argv[i + 1]);
-    if (std::string(argv[i]) == "--inputs") max_inputs = std::stod(argv[i + 1]);
-  }
+  for (double s : res.option_values(argc, argv, "--seconds", Range::positive())) seconds = s;
+  for (double n : res.option_values(argc, argv, "--inputs", Range::positive(), true)) max_inputs = n;
   const auto seeds = corpus(SPH_SOURCE_DIR);
   std::mt19937_64 rng(20261214);
   std::size_t tried = 0, ran = 0, rejected = 0, unclear = 0, aborted = 0;

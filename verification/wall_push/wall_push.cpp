@@ -227,16 +227,14 @@ Push run(const StackWall& w, const std::string& model, double start, double rate
 
 int main(int argc, char** argv) {
   const std::string scene = std::string(SPH_DATA_DIR) + "/scenes/six_block_collapse.toml";
-  double rate = 20;  // N/m/s (README: the onset is found within 0.9 % of mu W at this rate)
-  std::vector<std::string> models = {"particles", "surface"};
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--rate" && i + 1 < argc) rate = std::stod(argv[++i]);
-    if (a == "--model" && i + 1 < argc) models = {argv[++i]};
-  }
   CaseResults res(argc, argv, "verification",
                   "The six-course stack of the six-block scene without soil, pushed at its back by a horizontal load "
                   "growing slowly, shall start to slide at mu_base W (within 2 %), at its base, with each contact model.");
+  double rate = 20;  // N/m/s (README: the onset is found within 0.9 % of mu W at this rate)
+  for (double r : res.option_values(argc, argv, "--rate", Range::positive())) rate = r;
+  std::vector<std::string> models = {"particles", "surface"};
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--model") models = {argv[i + 1]};
   const StackWall w = read_wall(scene);
   double W = 0;
   for (std::size_t k = 1; k < w.bodies.size(); ++k) W += weight(w, k);
