@@ -9,6 +9,7 @@
 #include "kernel/cubic_spline.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
+#include "soil/hourglass_control.hpp"
 
 #include <Eigen/Dense>
 #include <gsl/gsl_errno.h>
@@ -44,6 +45,9 @@ constexpr double kEpsilon = 0.3, kN = 4.0;
 // zigzag the compressed side of the root grows at H/dx = 20 with alpha = 0.1 (README); its cost to
 // the swing is the decay the case reports.
 constexpr double kAlpha = 1.0, kAlphaLight = 0.1;
+// Hourglass control (soil/hourglass_control.hpp) at its authors' default strength, xi = 4 (the value
+// SPHinXsys uses): a stiffness against the zigzag the gradient does not see. 0: off.
+constexpr double kHourglass = 4.0;
 
 // The plate as a plane-strain beam: bending modulus E / (1 - nu^2), Cowper's shear coefficient.
 analysis::Beam beam() {
@@ -86,20 +90,22 @@ struct PlateRun {
 enum class Gradient { standard, corrected };
 const char* to_string(Gradient g) { return g == Gradient::corrected ? "corrected" : "standard"; }
 
-// One plate run: resolution, gradient, swing, the artificial stress's epsilon (0: off) and the
-// viscosity's alpha; judged runs are the requirement, the others are reported.
+// One plate run: resolution, gradient, swing, the artificial stress's epsilon (0: off), the
+// viscosity's alpha and the hourglass control's xi (0: off; corrected gradient only); judged runs
+// are the requirement, the others are reported.
 struct Config {
   int per_h = 10;
   Gradient g = Gradient::corrected;
-  double vf = kVfSmall, epsilon = kEpsilon, alpha = kAlpha;
+  double vf = kVfSmall, epsilon = kEpsilon, alpha = kAlpha, hourglass = kHourglass;
   bool judged = false;
   bool on() const { return epsilon > 0; }
-  // The name of the run's files and series, e.g. H10_corrected_on, H10_corrected_eps0.15_on.
+  // The name of the run's files and series, e.g. H10_corrected_hg_on, H10_corrected_eps0.15_on.
   std::string tag() const {
     std::string t = "H";  // appended piece by piece: "H" + std::string trips GCC 12's false -Wrestrict
     t += std::to_string(per_h);
     t += g == Gradient::corrected ? "_corrected" : "";
     t += vf == kVfLarge ? "_large" : "";
+    if (hourglass > 0) t += hourglass == kHourglass ? "_hg" : "_hg" + format_number(hourglass, "%g");
     if (on() && epsilon != kEpsilon) t += "_eps" + format_number(epsilon, "%g");
     if (alpha != kAlpha) t += "_alpha" + format_number(alpha, "%g");
     t += on() ? "_on" : "_off";
@@ -109,6 +115,7 @@ struct Config {
     std::string l = on() ? "with artificial stress" : "without artificial stress";
     l += g == Gradient::corrected ? ", corrected gradient [H/dx = " : ", plain gradient [H/dx = ";
     l += std::to_string(per_h);
+    if (hourglass > 0) l += hourglass == kHourglass ? ", hourglass control" : ", hourglass control xi = " + format_number(hourglass, "%g");
     if (vf == kVfLarge) l += ", V_f = 0.05";
     if (on() && epsilon != kEpsilon) l += ", epsilon = " + format_number(epsilon, "%g");
     if (alpha != kAlpha) l += ", alpha = " + format_number(alpha, "%g");
@@ -122,7 +129,8 @@ std::string scene_text(const Config& c, double end, double fixed_dt = 0.0) {
   std::ostringstream o;
   o << "name = \"oscillating_plate\"\n"
     << "effects = [\"soil.elastic\", \"stabilisation.artificial_viscosity\", \"boundary.clamp\""
-    << (c.on() ? ", \"stabilisation.artificial_stress\"" : "") << "]\n"
+    << (c.on() ? ", \"stabilisation.artificial_stress\"" : "")
+    << (c.hourglass > 0 ? ", \"stabilisation.hourglass\"" : "") << "]\n"
     << "[domain]\nmin = [-0.08, -0.25]\nmax = [0.3, 0.25]\n"
     << "[time]\nend = " << end << "\n";
   if (fixed_dt > 0) o << "dt = " << fixed_dt << "\n";
@@ -132,6 +140,7 @@ std::string scene_text(const Config& c, double end, double fixed_dt = 0.0) {
     << "\npoisson_ratio = " << kNu << "\n"
     << "[artificial_viscosity]\nalpha = " << c.alpha << "\nbeta = 0.0\n";
   if (c.on()) o << "[artificial_stress]\nepsilon = " << c.epsilon << "\nn = " << kN << "\n";
+  if (c.hourglass > 0) o << "[hourglass]\ncoefficient = " << c.hourglass << "\n";
   o << "[clamp]\nmin = [-0.08, -0.25]\nmax = [0.0, 0.25]\n"
     << "[[soil]]\nmaterial = \"plate\"\nspacing = " << kH / c.per_h << "\nrectangle = {min = [" << -kSL << ", " << -0.5 * kH
     << "], max = [" << kL << ", " << 0.5 * kH << "]}\n";
@@ -150,9 +159,15 @@ std::string scene_text(const Config& c, double end, double fixed_dt = 0.0) {
 // gradient, whose mode is near the field, the factor is a close estimate; for the plain one its
 // spurious face strains (d_yy where the support is cut) put the quotient above the continuum's and
 // the plate relaxes into another shape (README).
-double rayleigh_stiffness(int per_h, Gradient g) {
+// With the hourglass control (corrected gradient), the same step stores the penalty's response to
+// the field, a_hg = -dt K v; its work -sum_a m_a a_hg . v / dt is the penalty's quadratic form, so
+// over the same kinetic norm and continuum quotient it is the stiffness the control adds to the mode.
+struct ModeStiffness {
+  double elastic = NAN, hourglass = NAN;  // quotients over the continuum's (hourglass: NaN when off)
+};
+ModeStiffness rayleigh_stiffness(int per_h, Gradient g) {
   const double dt = 1e-9;  // the step only evaluates d: the particles (|v| <= 1 m/s) move by 1e-9 m
-  Config c{per_h, g, kVfSmall, 0.0, 0.0, false};
+  Config c{per_h, g, kVfSmall, 0.0, 0.0, g == Gradient::corrected ? kHourglass : 0.0, false};
   Simulation sim(parse_scene(scene_text(c, dt, dt), "oscillating_plate_rayleigh.toml"));
   auto& soil = sim.state().soil;
   const ModeShape mode;
@@ -163,6 +178,11 @@ double rayleigh_stiffness(int per_h, Gradient g) {
     kinetic += soil.m[a] * soil.v[a].squaredNorm();
   }
   sim.step();
+  double penalty = NAN;
+  if (const auto* hg = sim.find_effect<HourglassControl>()) {
+    penalty = 0;
+    for (std::size_t a = 0; a < soil.size(); ++a) penalty -= soil.m[a] * hg->acceleration()[a].dot(soil.v[a]) / dt;
+  }
   const double G = kE / (2.0 * (1.0 + kNu)), lambda = kE * kNu / ((1.0 + kNu) * (1.0 - 2.0 * kNu));
   double strain = 0;
   for (std::size_t a = 0; a < soil.size(); ++a) {
@@ -187,7 +207,8 @@ double rayleigh_stiffness(int per_h, Gradient g) {
   const double kinetic_c = kRho * integral([&](double x) { return kH * std::pow(mode.f(x), 2) + y2 * std::pow(mode.df(x), 2); });
   gsl_set_error_handler(old_handler);
   if (!std::isfinite(strain_c) || !std::isfinite(kinetic_c)) throw InputError("rayleigh_stiffness: the continuum's quadrature failed");
-  return (strain / kinetic) / (strain_c / kinetic_c);
+  const double continuum = strain_c / kinetic_c;
+  return {(strain / kinetic) / continuum, (penalty / kinetic) / continuum};
 }
 
 // The artificial stress's long-wave effect. Its sum over a row of particles in a smooth tension
@@ -308,25 +329,29 @@ void add_metrics(CaseResults& res, const PlateRun& r, const Config& c) {
   res.add({label + ": run completed", r.status == "completed" ? 1.0 : 0.0, NAN, 0, "-", r.status, Check::info});
 }
 
-// The runs: judged, the corrected gradient with the artificial stress at the judged resolutions;
-// reported, the plain gradient and the runs without the artificial stress at H/dx = 5 and 10, the
-// artificial stress's epsilon halved and quartered at H/dx = 10 (its bias), the light viscosity
-// at the finest judged resolution (the zigzag it lets grow), and the large swing at H/dx = 5.
+// The runs: judged, the corrected gradient with the artificial stress and the hourglass control at
+// the judged resolutions. Reported: the same without the hourglass control at the finest (the
+// zigzag it stops); the plain gradient and the corrected one without hourglass control, with and
+// without the artificial stress, at H/dx = 5 and 10; with hourglass control at H/dx = 10, the
+// artificial stress off and halved (its bias, on ordered lattices), the light viscosity, and xi 1
+// and 16 (what the control's strength does to the period); the large swing at H/dx = 5.
 std::vector<Config> plate_configs(const std::vector<int>& judged) {
   std::vector<Config> cs;
   std::vector<int> finest_first = judged;  // the costliest, and the likeliest to go unstable, first
   std::sort(finest_first.rbegin(), finest_first.rend());
-  for (int n : finest_first) cs.push_back({n, Gradient::corrected, kVfSmall, kEpsilon, kAlpha, true});
+  for (int n : finest_first) cs.push_back({n, Gradient::corrected, kVfSmall, kEpsilon, kAlpha, kHourglass, true});
+  cs.push_back({finest_first.front(), Gradient::corrected, kVfSmall, kEpsilon, kAlpha, 0.0, false});
   for (int n : {5, 10})
     for (Gradient g : {Gradient::standard, Gradient::corrected})
-      for (double eps : {kEpsilon, 0.0}) {
-        const bool is_judged = g == Gradient::corrected && eps > 0 && std::find(judged.begin(), judged.end(), n) != judged.end();
-        if (!is_judged) cs.push_back({n, g, kVfSmall, eps, kAlpha, false});
-      }
-  for (double eps : {0.5 * kEpsilon, 0.25 * kEpsilon}) cs.push_back({10, Gradient::corrected, kVfSmall, eps, kAlpha, false});
-  cs.push_back({*std::max_element(judged.begin(), judged.end()), Gradient::corrected, kVfSmall, kEpsilon, kAlphaLight, false});
+      for (double eps : {kEpsilon, 0.0})
+        if (g == Gradient::standard || eps == 0.0 || n != finest_first.front())
+          cs.push_back({n, g, kVfSmall, eps, kAlpha, 0.0, false});
+  for (double eps : {0.0, 0.5 * kEpsilon}) cs.push_back({10, Gradient::corrected, kVfSmall, eps, kAlpha, kHourglass, false});
+  cs.push_back({10, Gradient::corrected, kVfSmall, kEpsilon, kAlphaLight, kHourglass, false});
+  for (double xi : {0.25 * kHourglass, 4.0 * kHourglass}) cs.push_back({10, Gradient::corrected, kVfSmall, kEpsilon, kAlpha, xi, false});
   for (Gradient g : {Gradient::standard, Gradient::corrected})
-    for (double eps : {kEpsilon, 0.0}) cs.push_back({5, g, kVfLarge, eps, kAlpha, false});
+    for (double eps : {kEpsilon, 0.0}) cs.push_back({5, g, kVfLarge, eps, kAlpha, 0.0, false});
+  for (double eps : {kEpsilon, 0.0}) cs.push_back({5, Gradient::corrected, kVfLarge, eps, kAlpha, kHourglass, false});
   return cs;
 }
 
@@ -341,8 +366,7 @@ int main(int argc, char** argv) {
   // Judged: the corrected velocity gradient at H/dx = 10 and 20 (--per-thickness N, repeatable, picks
   // others).
   std::vector<int> judged;
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::string(argv[i]) == "--per-thickness") judged.push_back(std::stoi(argv[i + 1]));
+  for (double n : res.option_values(argc, argv, "--per-thickness", {2.0, 100.0}, true)) judged.push_back(static_cast<int>(n));
   if (judged.empty()) judged = {10, 20};
   const double T = theory_period();
   res.add({"Timoshenko period", T, NAN, 0, "s", "analysis/timoshenko_beam, Cowper's kappa", Check::info});
@@ -355,11 +379,19 @@ int main(int argc, char** argv) {
   for (int n : stiffness_levels)
     for (Gradient g : {Gradient::standard, Gradient::corrected}) {
       const std::string at = std::string(" (") + to_string(g) + " gradient) [H/dx = " + std::to_string(n) + "]";
-      const double q = rayleigh_stiffness(n, g);
-      std::printf("  Rayleigh quotient%s: %.4f (period factor %.4f)\n", at.c_str(), q, 1.0 / std::sqrt(q));
-      res.add({"Rayleigh quotient of the first mode over the continuum's" + at, q, NAN, 0, "-",
+      const ModeStiffness q = rayleigh_stiffness(n, g);
+      std::printf("  Rayleigh quotient%s: %.4f (period factor %.4f)\n", at.c_str(), q.elastic, 1.0 / std::sqrt(q.elastic));
+      res.add({"Rayleigh quotient of the first mode over the continuum's" + at, q.elastic, NAN, 0, "-",
                "one step of the mode field", Check::info});
-      res.add({"period factor of that stiffness" + at, 1.0 / std::sqrt(q), NAN, 0, "-", "1 / sqrt(quotient)", Check::info});
+      res.add({"period factor of that stiffness" + at, 1.0 / std::sqrt(q.elastic), NAN, 0, "-", "1 / sqrt(quotient)",
+               Check::info});
+      if (std::isnan(q.hourglass)) continue;
+      std::printf("  hourglass penalty's quotient%s: %.5f (period factor with it %.4f)\n", at.c_str(), q.hourglass,
+                  1.0 / std::sqrt(q.elastic + q.hourglass));
+      res.add({"hourglass control's quotient in the first mode" + at, q.hourglass, NAN, 0, "-",
+               "its work on the mode field, one step", Check::info});
+      res.add({"period factor of the stiffness with hourglass control" + at, 1.0 / std::sqrt(q.elastic + q.hourglass), NAN,
+               0, "-", "1 / sqrt(both quotients)", Check::info});
     }
   const ArtificialStressBias bias = artificial_stress_bias(kEpsilon);
   std::printf("  artificial stress: kappa %.4f, predicted period factor %.4f\n", bias.kappa, bias.period_factor);
