@@ -3,6 +3,7 @@
 #include "io/atomic_file.hpp"
 #include "scene/cfl_override.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -82,9 +83,10 @@ std::vector<double> CaseResults::option_values(int argc, char** argv, const std:
   for (int i = 1; i < argc; ++i) {
     if (flag != argv[i]) continue;
     const std::string v = i + 1 < argc ? argv[++i] : "";
-    char* end = nullptr;
-    const double x = std::strtod(v.c_str(), &end);
-    if (v.empty() || *end != '\0' || !range.contains(x) || (integer && x != std::round(x)))
+    // from_chars: the whole text one decimal number (no leading space, no hex, no "nan").
+    double x = NAN;
+    const auto [end, error] = std::from_chars(v.data(), v.data() + v.size(), x);
+    if (error != std::errc() || end != v.data() + v.size() || !range.contains(x) || (integer && x != std::round(x)))
       usage_exit(argv[0], kind_, requirement_,
                  flag + " '" + v + "': " + (integer ? "an integer " : "a number ") + range.describe());
     values.push_back(x);

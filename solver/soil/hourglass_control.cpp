@@ -39,37 +39,43 @@ void HourglassControl::initialise(State& st) {
 void HourglassControl::forces(State& st) {
   auto& soil = st.soil;
   const std::size_t ns = soil.size();
+  const KernelPairs& P = current_pairs(st);
   // Integrate once per step (the step's velocities and velocity gradients, SoilContinuum::advance),
-  // not at the forces before the first step, nor again if the forces are re-evaluated.
-  if (st.step > last_step_) {
-    const KernelPairs& P = current_pairs(st);
-    const double dt = st.dt;
-    double kmax = 0;
-    const auto gradient = [&](std::size_t a) {
-      const StrainRate& d = soil.d[a];
-      return (Eigen::Matrix2d() << d.xx, d.xy + d.spin, d.xy - d.spin, d.yy).finished();
-    };
+  // not at the forces before the first step, nor again if the forces are re-evaluated; the
+  // stiffness for stable_dt is taken at every evaluation, the first included.
+  const bool integrate = st.step > last_step_;
+  const double dt = st.dt;
+  double kmax = 0;
+  const auto gradient = [&](std::size_t a) {
+    const StrainRate& d = soil.d[a];
+    return (Eigen::Matrix2d() << d.xx, d.xy + d.spin, d.xy - d.spin, d.yy).finished();
+  };
 #pragma omp parallel for schedule(static) reduction(max : kmax) if(ns >= kMinParallel)
-    for (std::size_t a = 0; a < ns; ++a) {
-      const Eigen::Matrix2d La = gradient(a);
-      const Vec2 va = soil.v[a];
-      Vec2 sum = Vec2::Zero();
-      double weight = 0;
-      for_each_sph_pair(st, P, a, [&](const SphNeighbour& nb, const Vec2& xab, double dwr, std::uint32_t b) {
-        if (b >= ns) return;  // images: no velocity gradient of their own
-        const double w = (nb.m / nb.rho) * dwr;
-        const Vec2 e = (va - *nb.v) - 0.5 * (La + gradient(b)) * xab;
-        sum += w * e;
-        weight -= w;
-      });
-      const double k = xi_ * shear_[static_cast<std::size_t>(soil.material[a])] / soil.rho[a];
-      // The spin omega^xy = -Omega turns the stored vector by Omega dt, exactly.
+  for (std::size_t a = 0; a < ns; ++a) {
+    const Eigen::Matrix2d La = gradient(a);
+    const Vec2 va = soil.v[a];
+    const double Ga = shear_[static_cast<std::size_t>(soil.material[a])];
+    Vec2 sum = Vec2::Zero();
+    double weight = 0;
+    for_each_sph_pair(st, P, a, [&](const SphNeighbour& nb, const Vec2& xab, double dwr, std::uint32_t b) {
+      if (b >= ns) return;  // wall and periodic images: soil pairs only
+      // The pair's modulus and weight are symmetric in a, b: each term is antisymmetric.
+      const double w = 0.5 * (Ga + shear_[static_cast<std::size_t>(soil.material[b])]) * (nb.m / nb.rho) * dwr;
+      weight -= w;
+      if (!integrate) return;
+      // The gradients belong to the step's start (x^n = x^{n+1} - dt v, the drift): there a
+      // linear field has e = 0 exactly.
+      const Vec2 vab = va - *nb.v;
+      const Vec2 e = vab - 0.5 * (La + gradient(b)) * (xab - dt * vab);
+      sum += w * e;
+    });
+    const double k = xi_ / soil.rho[a];
+    if (integrate)  // the spin omega^xy = -Omega turns the stored vector by Omega dt, exactly
       acc_[a] = Eigen::Rotation2Dd(-soil.d[a].spin * dt) * acc_[a] + (k * dt) * sum;
-      kmax = std::max(kmax, k * weight);
-    }
-    max_stiffness_ = kmax;
-    last_step_ = st.step;
+    kmax = std::max(kmax, k * weight);
   }
+  max_stiffness_ = kmax;
+  if (integrate) last_step_ = st.step;
 #pragma omp parallel for schedule(static) if(ns >= kMinParallel)
   for (std::size_t a = 0; a < ns; ++a) soil.a[a] += acc_[a];
 }

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <sstream>
 #include <string>
 
 namespace sph {
@@ -76,9 +77,9 @@ struct Patch {
 };
 
 // A linear field (strain and spin) is reproduced by the corrected gradient at every particle, edges
-// included, so e_ab = v_ab - L x_ab is zero but for the step's own motion: the pairs are taken at
-// the drifted positions, x_ab + dt L x_ab, which leaves e_ab = -dt L^2 x_ab, a relative 1e-9 here.
-// Compared with the zigzag of the same speed (the next test), it is below 1e-6.
+// included, and e_ab is taken at the step's start, where L belongs: e_ab = v_ab - L x_ab = 0 to
+// round-off (terms of the zigzag's size, 1e-16 relative, over ~20 pairs: below 1e-12 of it). Even a
+// step as long as the motion's time scale (dt |L| = 0.1) must not matter.
 TEST(HourglassControl, LinearMotionFeelsNothing) {
   Patch linear, zigzag;
   Eigen::Matrix2d L;
@@ -88,10 +89,10 @@ TEST(HourglassControl, LinearMotionFeelsNothing) {
     linear.soil.v[a] = L * (linear.soil.x[a] - c);
     zigzag.soil.v[a] = Vec2(0.0, (zigzag.column(a) % 2 ? 1.0 : -1.0) * L.norm() * kSpacing);
   }
-  linear.step(1e-9);
-  zigzag.step(1e-9);
+  linear.step(0.1);
+  zigzag.step(0.1);
   ASSERT_GT(zigzag.max_acc(), 0.0);
-  EXPECT_LT(linear.max_acc(), 1e-6 * zigzag.max_acc());
+  EXPECT_LT(linear.max_acc(), 1e-12 * zigzag.max_acc());
 }
 
 // Alternate columns moving up and down: the SPH gradient is zero for it at interior particles (the
@@ -127,9 +128,45 @@ TEST(HourglassControl, ZigzagIsResistedByItsFormula) {
     ++checked;
   }
   EXPECT_GE(checked, 16);
+  // Once per step: evaluating the forces again at the same state adds nothing to the stored vectors.
+  const std::vector<Vec2> once = p.hg->acceleration();
+  p.hg->forces(p.sim.state());
+  EXPECT_EQ(p.hg->acceleration(), once);
 }
 
-// Each pair's term is antisymmetric in V_a V_b: sum_a m_a a_a^hg = 0, free edges and all.
+// The penalty's time-step bound holds from the first force evaluation (a fixed time.dt is checked
+// against it before any step): finite, and 1 / sqrt(2 max_a sum_b K_ab) with K_ab = xi G V_b |dW/dr| / (r rho)
+// for an interior particle's full lattice, the largest sum on a uniform patch.
+TEST(HourglassControl, TimeStepBoundFromTheStart) {
+  Patch p;
+  const double G = kYoung / (2.0 * (1.0 + kPoisson)), h = p.sim.scene().h_over_dx * kSpacing;
+  const double sigma = reference::spline_normalisation_2d() / (h * h);
+  double sum = 0;
+  for (int i = -3; i <= 3; ++i)
+    for (int j = -3; j <= 3; ++j) {
+      const double r = std::hypot(i, j) * kSpacing;
+      if (r == 0.0 || r >= 2.0 * h) continue;
+      sum -= kSpacing * kSpacing * sigma * reference::spline_shape_derivative(r / h) / (h * r);
+    }
+  const double want = 1.0 / std::sqrt(2.0 * kXi * G / kRho * sum);
+  EXPECT_NEAR(p.hg->stable_dt(p.sim.state()), want, 1e-12 * want);  // round-off of the lattice sum
+}
+
+// A checkpoint carries the stored vectors: a restored effect continues with the same ones.
+TEST(HourglassControl, CheckpointKeepsTheStoredVectors) {
+  Patch p;
+  for (std::size_t a = 0; a < p.soil.size(); ++a) p.soil.v[a] = Vec2(0.0, (p.column(a) % 2 ? 1e-2 : -1e-2));
+  p.step(1e-9);
+  std::stringstream file;
+  p.hg->save(file);
+  Patch q;
+  q.hg->restore(file);
+  EXPECT_EQ(q.hg->acceleration(), p.hg->acceleration());
+  EXPECT_EQ(q.hg->stable_dt(q.sim.state()), p.hg->stable_dt(p.sim.state()));
+}
+
+// Each pair's term is antisymmetric (xi G_ab V_a V_b): one step's increments sum to zero,
+// sum_a m_a a_a^hg = 0, free edges and all.
 TEST(HourglassControl, ConservesLinearMomentum) {
   Patch p;
   std::mt19937 rng(7);

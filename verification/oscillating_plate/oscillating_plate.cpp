@@ -99,7 +99,7 @@ struct Config {
   double vf = kVfSmall, epsilon = kEpsilon, alpha = kAlpha, hourglass = kHourglass;
   bool judged = false;
   bool on() const { return epsilon > 0; }
-  // The name of the run's files and series, e.g. H10_corrected_hg_on, H10_corrected_eps0.15_on.
+  // The name of the run's files and series, e.g. H10_corrected_hg_on, H10_corrected_hg_eps0.15_on.
   std::string tag() const {
     std::string t = "H";  // appended piece by piece: "H" + std::string trips GCC 12's false -Wrestrict
     t += std::to_string(per_h);
@@ -368,6 +368,8 @@ int main(int argc, char** argv) {
   std::vector<int> judged;
   for (double n : res.option_values(argc, argv, "--per-thickness", {2.0, 100.0}, true)) judged.push_back(static_cast<int>(n));
   if (judged.empty()) judged = {10, 20};
+  std::sort(judged.begin(), judged.end());
+  judged.erase(std::unique(judged.begin(), judged.end()), judged.end());  // a repeated N: one run
   const double T = theory_period();
   res.add({"Timoshenko period", T, NAN, 0, "s", "analysis/timoshenko_beam, Cowper's kappa", Check::info});
   res.add({"Euler-Bernoulli period", euler_bernoulli_period(), NAN, 0, "s", "closed form", Check::info});
