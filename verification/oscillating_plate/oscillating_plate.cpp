@@ -408,7 +408,7 @@ int main(int argc, char** argv) {
     const PlateRun r = plate_run(res, c);
     add_metrics(res, r, c);
     table.push_back({{"per_thickness", c.per_h}, {"gradient", to_string(c.g)}, {"V_f", c.vf}, {"epsilon", c.epsilon},
-                     {"alpha", c.alpha}, {"judged", c.judged}, {"period", r.period}, {"theory", T}, {"decay", r.decay},
+                     {"alpha", c.alpha}, {"hourglass_xi", c.hourglass}, {"judged", c.judged}, {"period", r.period}, {"theory", T}, {"decay", r.decay},
                      {"min_ratio", r.min_ratio}, {"half_periods", r.half_periods}, {"status", r.status}});
   }
   res.extra()["runs"] = table;
