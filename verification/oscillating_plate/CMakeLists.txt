@@ -1,6 +1,6 @@
 add_executable(case_oscillating_plate oscillating_plate.cpp)
 target_link_libraries(case_oscillating_plate PRIVATE sphcore vv_warnings)
-# Full tier: ~60 min on two threads (the two H/dx = 20 runs are most of it), so it reserves two
+# Full tier: 60-85 min on two threads (5,042 s measured on a shared machine) (the two H/dx = 20 runs are most of it), so it reserves two
 # cores; the timeout allows for a machine twice as slow. No known deviation: the judged runs
 # (hourglass control, README) pass.
 vv_add_case(oscillating_plate COMMAND case_oscillating_plate KIND verification TIER full THREADS 2 TIMEOUT 10800)
