@@ -51,6 +51,22 @@ rectangle = { min = [0.0, 0.0], max = [)" + side + ", " + side + R"(] }
 )" + hourglass;
 }
 
+constexpr double kShear = kYoung / (2.0 * (1.0 + kPoisson));
+
+// sum_b V_b (dW/dr / r)_ab over an interior particle's full lattice (negative), with the tests' own
+// kernel (reference_kernel.hpp); `odd_columns`: the neighbours in columns at odd offsets only.
+double lattice_weight_sum(double h, bool odd_columns) {
+  const double sigma = reference::spline_normalisation_2d() / (h * h);
+  double sum = 0;
+  for (int i = -3; i <= 3; ++i)
+    for (int j = -3; j <= 3; ++j) {
+      const double r = std::hypot(i, j) * kSpacing;
+      if (r == 0.0 || r >= 2.0 * h || (odd_columns && i % 2 == 0)) continue;
+      sum += kSpacing * kSpacing * sigma * reference::spline_shape_derivative(r / h) / (h * r);
+    }
+  return sum;
+}
+
 struct Patch {
   Simulation sim{parse_scene(scene_text(), "hourglass.toml")};
   HourglassControl* hg = sim.find_effect<HourglassControl>();
@@ -69,6 +85,11 @@ struct Patch {
     const Vec2& x = soil.x0[a];
     return std::min({x.x(), x.y(), side - x.x(), side - x.y()}) >= margin;
   }
+  // Alternate columns moving up and down at speed u: the SPH gradient's zero-energy mode.
+  double zigzag_speed(std::size_t a, double u) const { return column(a) % 2 ? u : -u; }
+  void set_zigzag(double u) {
+    for (std::size_t a = 0; a < soil.size(); ++a) soil.v[a] = Vec2(0.0, zigzag_speed(a, u));
+  }
   double max_acc() const {
     double m = 0;
     for (const Vec2& a : hg->acceleration()) m = std::max(m, a.norm());
@@ -85,10 +106,8 @@ TEST(HourglassControl, LinearMotionFeelsNothing) {
   Eigen::Matrix2d L;
   L << 0.3, -0.7, 0.4, -0.2;  // 1/s: stretch, shear and spin
   const Vec2 c(0.5 * kSide * kSpacing, 0.5 * kSide * kSpacing);
-  for (std::size_t a = 0; a < linear.soil.size(); ++a) {
-    linear.soil.v[a] = L * (linear.soil.x[a] - c);
-    zigzag.soil.v[a] = Vec2(0.0, (zigzag.column(a) % 2 ? 1.0 : -1.0) * L.norm() * kSpacing);
-  }
+  for (std::size_t a = 0; a < linear.soil.size(); ++a) linear.soil.v[a] = L * (linear.soil.x[a] - c);
+  zigzag.set_zigzag(L.norm() * kSpacing);
   linear.step(0.1);
   zigzag.step(0.1);
   ASSERT_GT(zigzag.max_acc(), 0.0);
@@ -103,24 +122,16 @@ TEST(HourglassControl, LinearMotionFeelsNothing) {
 TEST(HourglassControl, ZigzagIsResistedByItsFormula) {
   Patch p;
   const double u = 1e-2;  // m/s
-  for (std::size_t a = 0; a < p.soil.size(); ++a) p.soil.v[a] = Vec2(0.0, (p.column(a) % 2 ? u : -u));
+  p.set_zigzag(u);
   const double dt = 1e-9;
   p.step(dt);
-  const double G = kYoung / (2.0 * (1.0 + kPoisson)), h = p.sim.scene().h_over_dx * kSpacing;
-  const double sigma = reference::spline_normalisation_2d() / (h * h);
   // Neighbours of an interior particle: columns at odd offsets move the other way (v_a - v_b = 2 v_a).
-  double sum = 0;
-  for (int i = -3; i <= 3; ++i)
-    for (int j = -3; j <= 3; ++j) {
-      const double r = std::hypot(i, j) * kSpacing;
-      if (r == 0.0 || r >= 2.0 * h || i % 2 == 0) continue;
-      sum += kSpacing * kSpacing * sigma * reference::spline_shape_derivative(r / h) / (h * r) * 2.0;
-    }
+  const double sum = 2.0 * lattice_weight_sum(p.sim.scene().h_over_dx * kSpacing, true);
   int checked = 0;
   for (std::size_t a = 0; a < p.soil.size(); ++a) {
     if (!p.interior(a)) continue;
-    const double va = p.column(a) % 2 ? u : -u;
-    const double want = kXi * G / kRho * dt * sum * va;
+    const double va = p.zigzag_speed(a, u);
+    const double want = kXi * kShear / kRho * dt * sum * va;
     const Vec2 got = p.hg->acceleration()[a];
     EXPECT_LT(got.y() * va, 0.0);
     EXPECT_NEAR(got.y(), want, 1e-8 * std::abs(want));
@@ -139,23 +150,15 @@ TEST(HourglassControl, ZigzagIsResistedByItsFormula) {
 // for an interior particle's full lattice, the largest sum on a uniform patch.
 TEST(HourglassControl, TimeStepBoundFromTheStart) {
   Patch p;
-  const double G = kYoung / (2.0 * (1.0 + kPoisson)), h = p.sim.scene().h_over_dx * kSpacing;
-  const double sigma = reference::spline_normalisation_2d() / (h * h);
-  double sum = 0;
-  for (int i = -3; i <= 3; ++i)
-    for (int j = -3; j <= 3; ++j) {
-      const double r = std::hypot(i, j) * kSpacing;
-      if (r == 0.0 || r >= 2.0 * h) continue;
-      sum -= kSpacing * kSpacing * sigma * reference::spline_shape_derivative(r / h) / (h * r);
-    }
-  const double want = 1.0 / std::sqrt(2.0 * kXi * G / kRho * sum);
+  const double sum = -lattice_weight_sum(p.sim.scene().h_over_dx * kSpacing, false);
+  const double want = 1.0 / std::sqrt(2.0 * kXi * kShear / kRho * sum);
   EXPECT_NEAR(p.hg->stable_dt(p.sim.state()), want, 1e-12 * want);  // round-off of the lattice sum
 }
 
 // A checkpoint carries the stored vectors: a restored effect continues with the same ones.
 TEST(HourglassControl, CheckpointKeepsTheStoredVectors) {
   Patch p;
-  for (std::size_t a = 0; a < p.soil.size(); ++a) p.soil.v[a] = Vec2(0.0, (p.column(a) % 2 ? 1e-2 : -1e-2));
+  p.set_zigzag(1e-2);
   p.step(1e-9);
   std::stringstream file;
   p.hg->save(file);
@@ -189,7 +192,7 @@ TEST(HourglassControl, ConservesLinearMomentum) {
 // the step's own motion (e_ab = dt Omega^2 x_ab, radial) sums to zero there, to round-off.
 TEST(HourglassControl, RigidSpinTurnsTheStoredVector) {
   Patch p;
-  for (std::size_t a = 0; a < p.soil.size(); ++a) p.soil.v[a] = Vec2(0.0, (p.column(a) % 2 ? 10.0 : -10.0));
+  p.set_zigzag(10.0);
   p.step(1e-9);
   const std::vector<Vec2> before = p.hg->acceleration();
   // Back onto the exact lattice: the zigzag's 1e-8 m would break the symmetry by 1e-6, and the
