@@ -63,15 +63,10 @@ CaseResults::CaseResults(int argc, char** argv, std::string kind, std::string re
     if (a == "--case") name_ = argv[++i];
     else if (a == "--results") dir_ = argv[++i];
     else if (a == "--tier") tier_ = argv[++i];
-    else if (a == "--cfl") {
-      const std::string v = argv[++i];
-      char* end = nullptr;
-      const double cfl = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0' || !(cfl > 0 && cfl <= 2.0))
-        usage_exit(argv[0], kind_, requirement_, "--cfl '" + v + "': a number in (0, 2] (time.cfl)");
-      cfl_override() = cfl;
-      extra_["overrides"]["time.cfl"] = cfl;
-    }
+  }
+  for (double cfl : option_values(argc, argv, "--cfl", {0.0, 2.0, true, false})) {  // time.cfl
+    cfl_override() = cfl;
+    extra_["overrides"]["time.cfl"] = cfl;
   }
   if (name_.empty() || dir_.empty()) usage_exit(argv[0], kind_, requirement_, "--case NAME and --results DIR are required");
   std::filesystem::create_directories(dir_);
