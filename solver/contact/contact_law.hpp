@@ -13,12 +13,18 @@
 //   Damping (eqs 22, 26 slip: 2 sqrt(m K) is no damping coefficient for a delta^1.5 spring):
 //     c_n = 2 zeta_n sqrt(m* k_n), k_n = dF_n/d delta = 1.5 K sqrt(delta);  c_s = 2 zeta_s sqrt(m* k_s)
 //   m* = m_a m_i / (m_a + m_i); a wall's particle is infinitely heavy (m* = the other mass).
+//   Between two rigid bodies the particles do not move on their own: the dashpots act on the
+//   bodies' reduced mass, shared among the contact's springs (contact/body_dashpots.hpp).
 //   F_n = max(0, K delta^1.5 - c_n v_n), v_n = (v_a - v_i).n, n from i to a: the dashpot never
 //   pulls the pair together (no tensile contact force).
 //   Tangential (friction on): delta_s += v_s dt (eq. 25), first rotated into the current tangent
 //   plane keeping its length; F_s = -k_s delta_s - c_s v_s (eq. 23); if |F_s| > mu F_n then
 //   F_s = mu F_n F_s/|F_s| and delta_s = -F_s / k_s (eq. 27: the spring is reset to the cap while
 //   sliding, keeping its direction).
+//   Static and kinetic friction (beyond the paper, which has one mu): a spring that is stuck holds
+//   up to mu_s F_n; beyond it the pair slides, capped at mu_k F_n. A sliding spring stays at the
+//   kinetic cap while its slip speed |v_s| is at least stick_speed, and is held to mu_s again once
+//   |v_s| falls below it (Karnopp 1985's velocity window for stick). mu_k = mu_s is eq. 27.
 #include "core/particles.hpp"
 #include "scene/scene.hpp"
 
@@ -54,7 +60,16 @@ struct ContactParameters {
   double damping_ratio = 0;             // zeta_n
   double tangential_damping_ratio = 0;  // zeta_s
   bool friction = false;
-  double mu = 0;
+  double mu = 0;                        // static coefficient mu_s
+  double mu_kinetic = NAN;              // mu_k <= mu_s; NaN: = mu (one coefficient, eq. 27)
+  double stick_speed = 0;               // m/s: slip speed below which a sliding spring sticks again
+};
+
+// The tangential spring of a pair (eq. 25) and whether it slid in the step that set it.
+struct TangentialSpring {
+  Vec2 s = Vec2::Zero();
+  bool sliding = false;
+  bool held() const { return sliding || s.squaredNorm() > 0; }  // worth keeping between steps
 };
 
 struct ContactForce {
@@ -66,13 +81,14 @@ struct ContactForce {
   bool sliding = false;
 };
 
-// `shear` is the pair's tangential spring displacement delta_s (eq. 25): read and updated when
-// friction is on; ignored otherwise. dt is the step that moved the pair to its current positions.
+// `shear` is the pair's tangential spring (delta_s of eq. 25 and its stick/slip state): read and
+// updated when friction is on; ignored otherwise. dt is the step that moved the pair to its current positions.
 ContactForce contact_force(const PairLaw& law, const ContactSide& a, const ContactSide& b,
-                           const ContactParameters& p, Vec2& shear, double dt);
+                           const ContactParameters& p, TangentialSpring& shear, double dt);
 // The same law for a contact whose geometry the caller found: unit normal n (pointing toward side
-// a), overlap delta (no contact unless > 0) and relative velocity v_a - v_b at the contact.
+// a), overlap delta (no contact unless > 0) and relative velocity v_a - v_b at the contact; the
+// dashpots act on dashpot_mass (m* of eqs 22, 26) instead of law.m_eff.
 ContactForce contact_force_along(const PairLaw& law, const Vec2& n, double delta, const Vec2& vrel,
-                                 const ContactParameters& p, Vec2& shear, double dt);
+                                 const ContactParameters& p, TangentialSpring& shear, double dt, double dashpot_mass);
 
 }  // namespace sph

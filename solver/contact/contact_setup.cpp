@@ -128,6 +128,8 @@ ContactParameters ContactSetup::parameters(int ma, int mb) const {
   if (friction) {
     p.friction = true;
     p.mu = friction->mu(ma, mb);
+    p.mu_kinetic = friction->mu_kinetic(ma, mb);
+    p.stick_speed = friction->stick_speed();
   }
   return p;
 }
@@ -142,12 +144,15 @@ bool ContactSetup::covers(const RigidBody& a, const RigidBody& b) const {
 void save_springs(std::ostream& o, const Springs& springs, double max_overlap, double energy) {
   std::vector<std::uint64_t> keys;
   std::vector<Vec2> values;
+  std::vector<std::uint8_t> sliding;
   for (const auto& [k, v] : springs) {
     keys.push_back(k);
-    values.push_back(v);
+    values.push_back(v.s);
+    sliding.push_back(v.sliding ? 1 : 0);
   }
   binary::put(o, keys);
   binary::put(o, values);
+  binary::put(o, sliding);
   binary::put(o, max_overlap);
   binary::put(o, energy);
 }
@@ -155,13 +160,16 @@ void save_springs(std::ostream& o, const Springs& springs, double max_overlap, d
 void restore_springs(std::istream& i, Springs& springs, double& max_overlap, double& energy) {
   std::vector<std::uint64_t> keys;
   std::vector<Vec2> values;
+  std::vector<std::uint8_t> sliding;
   binary::get(i, keys);
   binary::get(i, values);
+  binary::get(i, sliding);
   binary::get(i, max_overlap);
   binary::get(i, energy);
-  if (keys.size() != values.size()) throw std::runtime_error("checkpoint is corrupt (contact history)");
+  if (keys.size() != values.size() || keys.size() != sliding.size())
+    throw std::runtime_error("checkpoint is corrupt (contact history)");
   springs.clear();
-  for (std::size_t k = 0; k < keys.size(); ++k) springs.emplace(keys[k], values[k]);
+  for (std::size_t k = 0; k < keys.size(); ++k) springs.emplace(keys[k], TangentialSpring{values[k], sliding[k] != 0});
 }
 
 }  // namespace sph

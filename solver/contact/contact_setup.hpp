@@ -58,7 +58,7 @@ class ContactSetup {
 
 // Checkpoint of a contact effect's history: its tangential springs keyed by pair, the largest
 // overlap of the last step (it sets the stable step) and the stored energy.
-using Springs = std::unordered_map<std::uint64_t, Vec2>;
+using Springs = std::unordered_map<std::uint64_t, TangentialSpring>;
 void save_springs(std::ostream& o, const Springs& springs, double max_overlap, double energy);
 void restore_springs(std::istream& i, Springs& springs, double& max_overlap, double& energy);
 

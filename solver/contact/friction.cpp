@@ -20,17 +20,27 @@ FrictionTable::FrictionTable(const Scene& scene) {
       if (m[i] < 0) p.fail(side[i], "names no [[materials]] entry: \"" + name + "\"");
     }
     const double mu = p.number("mu", "-", Range::non_negative());  // Coulomb coefficient, eq. 27
+    // Kinetic never above static: a contact that slid would otherwise hold more than one at rest.
+    const double mu_k = p.number("mu_kinetic", "-", Range{0.0, mu}, mu);
     p.finish();
     const auto key = std::minmax(m[0], m[1]);
-    if (!mu_.emplace(key, mu).second)
+    if (!mu_.emplace(key, std::pair{mu, mu_k}).second)
       p.fail("mu", "a coefficient for this pair of materials is already given");
   }
+  // 1 mm/s: well below the slides the suite measures (0.1-2 m/s), well above a resting contact's
+  // elastic jitter (< 1e-5 m/s in block_stack); a modelling choice, stated in data/scenes/README.md.
+  stick_speed_ = k.number("stick_speed", "m/s", Range::positive(), 1e-3);
   k.finish();
 }
 
 double FrictionTable::mu(int a, int b) const {
   const auto it = mu_.find(std::minmax(a, b));
-  return it == mu_.end() ? NAN : it->second;
+  return it == mu_.end() ? NAN : it->second.first;
+}
+
+double FrictionTable::mu_kinetic(int a, int b) const {
+  const auto it = mu_.find(std::minmax(a, b));
+  return it == mu_.end() ? NAN : it->second.second;
 }
 
 Friction::Friction(const Scene& scene) {

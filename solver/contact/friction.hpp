@@ -3,6 +3,9 @@
 // the tangential part of every contact effect named (eqs 23-27) with a Coulomb coefficient per
 // pair of materials. The effect itself has no hooks: the contact effects read the same table and
 // refuse to run when a pair of materials that can touch has no coefficient.
+// A pair may also give a kinetic coefficient, mu_kinetic in [0, mu] (mu is then the static one):
+// a sliding contact is capped at mu_kinetic and sticks again below [friction] stick_speed
+// (contact/contact_law.hpp). Without it kinetic = static, the paper's one coefficient.
 #include "run/effect.hpp"
 #include "scene/scene.hpp"
 
@@ -16,9 +19,12 @@ class FrictionTable {
   explicit FrictionTable(const Scene& scene);  // reads and checks [friction]
   // NaN when the pair has no coefficient.
   double mu(int material_a, int material_b) const;
+  double mu_kinetic(int material_a, int material_b) const;  // = mu when the pair gives none
+  double stick_speed() const { return stick_speed_; }       // m/s
 
  private:
-  std::map<std::pair<int, int>, double> mu_;
+  std::map<std::pair<int, int>, std::pair<double, double>> mu_;  // static, kinetic
+  double stick_speed_ = 0;
 };
 
 class Friction : public Effect {

@@ -16,6 +16,7 @@
 // Stable step: dt <= dt_factor * sqrt(m* / k) for every class of pair that can occur, with
 // k = max(k_n, k_s) at the overlap max(largest overlap seen last step, reference_overlap * h*),
 // so the limit follows the stiffness actually reached (the Hertz tangent grows as sqrt(delta)).
+#include "contact/body_dashpots.hpp"
 #include "contact/contact_setup.hpp"
 #include "run/effect.hpp"
 #include "scene/scene.hpp"
@@ -44,6 +45,8 @@ class ParticleContact : public Effect {
 
   std::size_t active_pairs() const { return active_; }
   double max_overlap() const { return max_overlap_; }
+  // Between bodies: the highest contact frequency of the last step (contact/body_dashpots.hpp).
+  double contact_frequency() const { return dashpots_.highest_frequency(); }
   std::size_t sliding_pairs() const { return sliding_; }
 
  private:
@@ -54,14 +57,19 @@ class ParticleContact : public Effect {
 
   ContactSetup setup_;
   std::vector<std::pair<ContactSide, ContactSide>> classes_;  // one per kind of pair that can occur
-  std::unordered_map<std::uint64_t, Vec2> shear_;             // eq. 25 per pair (soil pairs; saved state)
+  Springs shear_;             // eq. 25 per pair (soil pairs; saved state)
   struct Candidate {
     std::uint32_t a, b;  // boundary particle indices: a the other body's, b the block's
-    Vec2 shear;          // eq. 25
+    TangentialSpring shear;  // eq. 25
     PairLaw law;         // constant for the pair: set when the list is rebuilt
     ContactParameters parameters;
   };
   std::vector<Candidate> candidates_;
+  std::vector<double> overlap_;  // per candidate, this step
+  BodyDashpots dashpots_;
+  static std::size_t body(const State& s, std::size_t particle) {
+    return static_cast<std::size_t>(s.rigid.particles.body[particle]);
+  }
   std::uint64_t generation_ = 0;
   double energy_ = 0, max_overlap_ = 0;
   std::size_t active_ = 0, sliding_ = 0;

@@ -51,7 +51,7 @@ void SurfaceContact::soil_removed(State&, const std::vector<std::size_t>& new_in
   if (setup_.kind != ContactKind::soil_block) return;
   Springs all = shear_, next;
   for (const auto& c : candidates_)
-    if (c.shear.squaredNorm() > 0) all[key(c.particle, c.body)] = c.shear;
+    if (c.shear.held()) all[key(c.particle, c.body)] = c.shear;
   for (const auto& [k, v] : all) {
     const auto a = static_cast<std::size_t>(k >> 32);
     if (new_index[a] != kRemoved) next.emplace(key(new_index[a], k & 0xffffffffu), v);
@@ -77,7 +77,7 @@ double SurfaceContact::stable_dt(const State&) const {
 // body's particles may touch that body's outline before the list is rebuilt.
 void SurfaceContact::rebuild(const State& s) {
   for (const auto& c : candidates_)
-    if (c.shear.squaredNorm() > 0) shear_[key(c.particle, c.body)] = c.shear;
+    if (c.shear.held()) shear_[key(c.particle, c.body)] = c.shear;
   const auto& bodies = s.rigid.bodies;
   const BoundaryParticles& P = s.rigid.particles;
   const std::size_t ns = s.boundary_offset(), ghosts = s.ghost_offset();
@@ -121,7 +121,7 @@ void SurfaceContact::rebuild(const State& s) {
     }
     const ContactSide tgt = setup_.body_side(s, b);
     Candidate c{p, b, weight, B.disc_radius > 0 ? pair_law(src, tgt) : surface_law(src, tgt),
-                setup_.parameters(material, B.material), Vec2::Zero()};
+                setup_.parameters(material, B.material), TangentialSpring{}};
     if (auto f = shear_.find(k); f != shear_.end()) c.shear = f->second;
     next.push_back(c);
   }
@@ -151,53 +151,65 @@ void SurfaceContact::forces(State& s) {
   rotation_.resize(rigid.bodies.size());  // each body's orientation, once per call, not per candidate
   for (std::size_t b = 0; b < rigid.bodies.size(); ++b)
     rotation_[b] = {std::cos(rigid.bodies[b].angle), std::sin(rigid.bodies[b].angle)};
-  for (auto& c : candidates_) {
+  // Pass 1: each candidate's geometry, and (between bodies) each contact's stiffness for its dashpots.
+  touches_.resize(candidates_.size());
+  if (!soil) dashpots_.reset(rigid.bodies);
+  for (std::size_t k = 0; k < candidates_.size(); ++k) {
+    Candidate& c = candidates_[k];
+    Touch& t = touches_[k];
     const RigidBody& B = rigid.bodies[c.body];
     const Vec2 x = soil ? s.soil.x[c.particle] : P.x[c.particle];
     const Vec2 v = soil ? s.soil.v[c.particle] : P.v[c.particle];
-    ContactForce f;
-    Vec2 point;
     if (B.disc_radius > 0) {
       // A disc's outline is a circle about its one particle: the particle model's pair exactly.
-      ContactSide a, b;
-      a.x = x;
-      a.v = v;
-      b.x = P.x[B.first];
-      b.v = P.v[B.first];
-      f = contact_force(c.law, a, b, c.parameters, c.shear, s.dt);
-      point = b.x;
+      t.point = P.x[B.first];
+      const Vec2 d = x - t.point;
+      const double dist = d.norm();
+      t.delta = dist > 0 ? c.law.reach - dist : 0.0;
+      t.normal = dist > 0 ? Vec2(d / dist) : Vec2::Zero();
+      t.vrel = v - P.v[B.first];
     } else {
       const double co = rotation_[c.body].first, sn = rotation_[c.body].second;
       const Vec2 d = x - B.com;
       const OutlinePoint o = nearest_on_outline(B.outline, Vec2(co * d.x() + sn * d.y(), -sn * d.x() + co * d.y()));
-      const double delta = c.law.reach - o.distance;
-      if (!(delta > 0)) {
-        c.shear.setZero();  // apart: the history is dropped
-        continue;
-      }
-      if (o.distance < 0)
+      t.delta = c.law.reach - o.distance;
+      if (t.delta > 0 && o.distance < 0)
         through(s, soil ? "soil particle " + std::to_string(s.soil.id[c.particle])
                         : "a particle of body '" + rigid.bodies[static_cast<std::size_t>(P.body[c.particle])].name + "'",
                 x, B);
-      const Vec2 n(co * o.normal.x() - sn * o.normal.y(), sn * o.normal.x() + co * o.normal.y());
+      t.normal = Vec2(co * o.normal.x() - sn * o.normal.y(), sn * o.normal.x() + co * o.normal.y());
       const Vec2 r(co * o.point.x() - sn * o.point.y(), sn * o.point.x() + co * o.point.y());
-      point = B.com + r;
-      const Vec2 vb = B.velocity_at_offset(r);  // eq. 18 at the contact point
+      t.point = B.com + r;
       // The particle's side at the same point: a body's particle moves with its body, so its
-      // velocity there includes its own spin (a disc's one particle sits at its centre, a block's
-      // half a spacing inside its outline). The forces act at this point, so the slip must be
-      // measured there too, or friction's torque goes unseen by friction (a rolling disc spins up).
+      // velocity there includes its own spin (a block's particle sits half a spacing inside its
+      // outline). The forces act at this point, so the slip must be measured there too, or
+      // friction's torque goes unseen by friction (a rolling disc spins up).
       Vec2 va = v;
       if (!soil) {
         const RigidBody& A = rigid.bodies[static_cast<std::size_t>(P.body[c.particle])];
-        va = A.velocity_at_offset(point - A.com);
+        va = A.velocity_at_offset(t.point - A.com);
       }
-      f = contact_force_along(c.law, n, delta, va - vb, c.parameters, c.shear, s.dt);
+      t.vrel = va - B.velocity_at_offset(r);  // eq. 18 at the contact point
     }
-    if (!f.active) {
-      c.shear.setZero();
+    if (!(t.delta > 0)) {
+      c.shear = {};  // apart: the history is dropped
       continue;
     }
+    if (!soil)
+      dashpots_.add(static_cast<std::size_t>(P.body[c.particle]), c.body, c.weight * c.law.normal_stiffness(t.delta),
+                    c.weight * c.law.shear_stiffness(t.delta));
+  }
+  // Pass 2: the forces.
+  for (std::size_t k = 0; k < candidates_.size(); ++k) {
+    Candidate& c = candidates_[k];
+    const Touch& t = touches_[k];
+    if (!(t.delta > 0)) continue;
+    const RigidBody& B = rigid.bodies[c.body];
+    // The share of the unweighted spring: its force is weighted below, so its dashpot is
+    // weight x 2 zeta sqrt(M* / K) k, and the weighted dashpots sum to 2 zeta sqrt(M* K).
+    const double m = soil ? c.law.m_eff
+                          : dashpots_.mass(static_cast<std::size_t>(P.body[c.particle]), c.body, c.law.normal_stiffness(t.delta));
+    const ContactForce f = contact_force_along(c.law, t.normal, t.delta, t.vrel, c.parameters, c.shear, s.dt, m);
     ++active_;
     energy_ += c.weight * f.energy;
     max_overlap_ = std::max(max_overlap_, f.overlap);
@@ -208,17 +220,17 @@ void SurfaceContact::forces(State& s) {
       rigid.add_force(c.particle, F);
     } else {
       P.f[c.particle] += F;
-      rigid.add_force_at(static_cast<std::size_t>(P.body[c.particle]), point, F);
+      rigid.add_force_at(static_cast<std::size_t>(P.body[c.particle]), t.point, F);
     }
     if (B.disc_radius > 0) rigid.add_force(B.first, -F);
-    else rigid.add_force_at(c.body, point, -F);
+    else rigid.add_force_at(c.body, t.point, -F);
   }
 }
 
 void SurfaceContact::save(std::ostream& o) const {
   Springs all = shear_;
   for (const auto& c : candidates_)
-    if (c.shear.squaredNorm() > 0) all[key(c.particle, c.body)] = c.shear;
+    if (c.shear.held()) all[key(c.particle, c.body)] = c.shear;
   save_springs(o, all, max_overlap_, energy_);
 }
 

@@ -20,6 +20,7 @@
 // neighbour list, whose radius covers the disc's radius plus the largest gap between the outline
 // and the body's own particles (rigid/geometry.hpp: outline_cover); they are kept with the list
 // and carry their tangential springs.
+#include "contact/body_dashpots.hpp"
 #include "contact/contact_setup.hpp"
 #include "run/effect.hpp"
 
@@ -45,6 +46,8 @@ class SurfaceContact : public Effect {
 
   std::size_t active_pairs() const { return active_; }
   double max_overlap() const { return max_overlap_; }
+  // Between bodies: the highest contact frequency of the last step (contact/body_dashpots.hpp).
+  double contact_frequency() const { return dashpots_.highest_frequency(); }
 
  private:
   struct Candidate {
@@ -53,7 +56,7 @@ class SurfaceContact : public Effect {
     double weight;           // 1/2 between two polygons (both passes), else 1
     PairLaw law;
     ContactParameters parameters;
-    Vec2 shear;              // eq. 25
+    TangentialSpring shear;  // eq. 25
   };
   std::uint64_t key(std::size_t particle, std::size_t body) const {
     return (static_cast<std::uint64_t>(particle) << 32) | body;
@@ -67,8 +70,14 @@ class SurfaceContact : public Effect {
   std::vector<PairLaw> laws_;    // every kind of pair that can occur (stable step, search radius)
   double radius_ = 0;
   std::vector<Candidate> candidates_;
+  struct Touch {  // one candidate's geometry in the current step
+    double delta = 0;
+    Vec2 normal, point, vrel;  // toward the particle; where the forces act; v_particle - v_body there
+  };
+  std::vector<Touch> touches_;
+  BodyDashpots dashpots_;
   std::vector<std::pair<double, double>> rotation_;  // cos, sin of each body's angle
-  std::unordered_map<std::uint64_t, Vec2> shear_;  // springs between a rebuild and the next / a restore
+  Springs shear_;  // springs between a rebuild and the next / a restore
   std::uint64_t generation_ = 0;
   bool built_ = false;
   double energy_ = 0, max_overlap_ = 0;

@@ -1,5 +1,7 @@
 #include "io/results.hpp"
 
+#include <algorithm>
+
 #include "io/atomic_file.hpp"
 #include "scene/cfl_override.hpp"
 
@@ -64,6 +66,9 @@ CaseResults::CaseResults(int argc, char** argv, std::string kind, std::string re
     else if (a == "--results") dir_ = argv[++i];
     else if (a == "--tier") tier_ = argv[++i];
   }
+  if (has_flag(argc, argv, "--full")) tier_ = "full";
+  if (!tier_.empty() && tier_ != "quick" && tier_ != "full")
+    usage_exit(argv[0], kind_, requirement_, "--tier '" + tier_ + "': allowed quick, full");
   for (double cfl : option_values(argc, argv, "--cfl", {0.0, 2.0, true, false})) {  // time.cfl
     cfl_override() = cfl;
     extra_["overrides"]["time.cfl"] = cfl;
@@ -156,6 +161,22 @@ double metric_value(const nlohmann::json& results, const std::string& name) {
   for (const auto& m : results.at("metrics"))
     if (m.at("name") == name && m.at("value").is_number()) return m.at("value").get<double>();
   return NAN;
+}
+
+std::string option_text(int argc, char** argv, const std::string& flag, const std::vector<std::string>& allowed,
+                        const std::string& fallback) {
+  std::string value = fallback;
+  for (int i = 1; i < argc; ++i) {
+    if (flag != argv[i]) continue;
+    value = i + 1 < argc ? argv[++i] : "";
+    if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      std::fprintf(stderr, "%s: %s '%s': allowed %s\n", argv[0], flag.c_str(), value.c_str(), list.c_str());
+      std::exit(2);
+    }
+  }
+  return value;
 }
 
 bool has_flag(int argc, char** argv, const std::string& flag) {

@@ -35,12 +35,15 @@ struct Metric {
 
 class CaseResults {
  public:
-  // Reads --case NAME --results DIR from the command line (the vv_add_case convention), and
+  // Reads --case NAME --results DIR [--tier quick|full] from the command line (the vv_add_case
+  // convention; --full is short for --tier full), and
   // --cfl X: every scene the case builds runs with time.cfl = X (scene/scene.hpp, cfl_override),
   // recorded in the results as overrides.time.cfl; a point of a time-step study, not a judged run.
   CaseResults(int argc, char** argv, std::string kind, std::string requirement);
 
   const std::string& name() const { return name_; }
+  // The full tier's run of a case (--tier full): its longer or finer variant.
+  bool full() const { return tier_ == "full"; }
   const std::string& dir() const { return dir_; }
   // Path for a data file that belongs to this case (series CSV, pictures).
   std::string file(const std::string& basename) const;
@@ -81,6 +84,13 @@ double metric_value(const nlohmann::json& results, const std::string& name);
 
 // One number as text with a printf format (a cell of a review table, a note).
 std::string format_number(double value, const char* format);
+
+// The value given to a case program's text option `flag` (e.g. --contact surface), one of
+// `allowed`; `fallback` when the option is absent. A value not allowed (or missing) ends the
+// program with status 2 and a message naming the option, the value and the allowed ones. (A free
+// function: a case may choose its requirement, and so construct its CaseResults, from it.)
+std::string option_text(int argc, char** argv, const std::string& flag, const std::vector<std::string>& allowed,
+                        const std::string& fallback);
 
 // Whether a case program's command line holds the switch `flag` (e.g. "--full").
 bool has_flag(int argc, char** argv, const std::string& flag);

@@ -433,7 +433,7 @@ nlohmann::json Simulation::summary(const std::string& status, const std::string&
   if (scene_.stop_at_rest)
     j["stop_at_rest"] = {{"reached", at_rest_}, {"kinetic_energy_peak_J_per_m", ke_peak_},
                          {"rest_fraction", scene_.rest_fraction}, {"rest_after_s", scene_.rest_after},
-                         {"peak_since_s", release_}};
+                         {"rest_window_s", scene_.rest_window}, {"peak_since_s", release_}};
   if (scene_.remove_escaped)
     j["removed_particles"] = {{"count", removed_}, {"ids", removed_ids_},
                               {"note", "soil particles that left [domain] and were removed (run.remove_escaped); ids: the first " +
@@ -505,7 +505,12 @@ nlohmann::json Simulation::run(const RunOptions& opt) {
         // the last release; the motion of a settling phase before it is not the one awaited.
         const double ke = kinetic_energy();
         if (state_.t >= release_) ke_peak_ = std::max(ke_peak_, ke);
-        if (state_.t >= scene_.rest_after && ke_peak_ > 0 && ke < scene_.rest_fraction * ke_peak_) {
+        // Below the fraction for rest_window on end: the turning point of an oscillation, where
+        // the kinetic energy dips to ~0 for an instant, is not rest.
+        const bool quiet = state_.t >= scene_.rest_after && ke_peak_ > 0 && ke < scene_.rest_fraction * ke_peak_;
+        if (!quiet) quiet_since_ = NAN;
+        else if (std::isnan(quiet_since_)) quiet_since_ = state_.t;
+        if (quiet && state_.t - quiet_since_ >= scene_.rest_window) {
           at_rest_ = true;
           break;
         }
@@ -566,7 +571,7 @@ void Simulation::save_checkpoint(const std::string& path) const {
     const auto& p = state_.rigid.particles;
     put(o, p.x); put(o, p.v); put(o, p.f);
     put(o, dt0_); put(o, energy0_); put(o, energy_scale_); put(o, gravity_scale_); put(o, gravity0_); put(o, next_frame_);
-    put(o, ke_peak_); put(o, removed_); put(o, removed_ids_);
+    put(o, ke_peak_); put(o, quiet_since_); put(o, removed_); put(o, removed_ids_);
     std::vector<double> ft;
     std::vector<int> fk;
     for (const auto& [t, k] : frames_) { ft.push_back(t); fk.push_back(k); }
@@ -609,7 +614,7 @@ void Simulation::restore_checkpoint(const std::string& path) {
     auto& p = state_.rigid.particles;
     get(in, p.x); get(in, p.v); get(in, p.f);
     get(in, dt0_); get(in, energy0_); get(in, energy_scale_); get(in, gravity_scale_); get(in, gravity0_); get(in, next_frame_);
-    get(in, ke_peak_); get(in, removed_); get(in, removed_ids_);
+    get(in, ke_peak_); get(in, quiet_since_); get(in, removed_); get(in, removed_ids_);
     std::vector<double> ft;
     std::vector<int> fk;
     get(in, ft); get(in, fk);

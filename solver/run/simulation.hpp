@@ -94,6 +94,7 @@ class Simulation {
   std::vector<std::pair<double, int>> frames_;  // restored output bookkeeping
   void remove_escaped();
   double ke_peak_ = 0;        // run.stop_at_rest: the largest kinetic energy since release_
+  double quiet_since_ = NAN;  // run.stop_at_rest: since when the kinetic energy has been below the fraction
   double release_ = 0;        // the last release: a held body let go, a settling phase's end (s)
   bool at_rest_ = false;
   std::size_t removed_ = 0;   // run.remove_escaped: soil particles removed so far

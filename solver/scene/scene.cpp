@@ -190,8 +190,11 @@ Scene parse_scene(std::shared_ptr<toml::table> root, const std::string& file) {
       // (0, 1): a fraction of the peak; 1e-4 leaves velocities of 1 % of the peak's (KE ~ v^2).
       s.rest_fraction = r->number("rest_fraction", "-", {0.0, 1.0, true, true}, 1e-4);
       s.rest_after = r->number("rest_after", "s", Range::non_negative(), 0.0);
+      // 0.02 s: an oscillation's kinetic energy dips below 1e-4 of its amplitude's for 0.02 / (2 pi f)
+      // at each turning point, so a mode faster than ~0.2 Hz (and a bounce's apex) never reads as rest.
+      s.rest_window = r->number("rest_window", "s", Range::non_negative(), 0.02);
     } else {
-      for (const char* k : {"rest_fraction", "rest_after"})
+      for (const char* k : {"rest_fraction", "rest_after", "rest_window"})
         if (r->has(k)) r->fail(k, "is read only with run.stop_at_rest = true");
     }
     s.remove_escaped = r->boolean("remove_escaped", false);

@@ -48,10 +48,11 @@ struct Scene {
   bool write_vtk = true;
   int threads = 0;        // 0 = OpenMP default
   double neighbour_skin = 0.1;  // Verlet skin, fraction of the interaction radius (0: rebuild every step)
-  // [run] stop_at_rest: stop once t >= rest_after and the kinetic energy is below rest_fraction of
-  // its peak so far; time.end is then optional (a cap; infinite without it).
+  // [run] stop_at_rest: stop once t >= rest_after and the kinetic energy has stayed below
+  // rest_fraction of its peak since the last release for rest_window; time.end is then optional (a
+  // cap; infinite without it).
   bool stop_at_rest = false;
-  double rest_fraction = 1e-4, rest_after = 0;
+  double rest_fraction = 1e-4, rest_after = 0, rest_window = 0.02;
   // [run] remove_escaped: a soil particle that leaves the domain is removed and counted instead of
   // stopping the run.
   bool remove_escaped = false;

@@ -87,7 +87,7 @@ TEST(ContactLaw, NormalDampingAndNoTension) {
     for (double vn : {-0.5, 0.0, 0.01}) {
       const ContactSide a = side(1e7, 0.25, 0.01, m1, {0.015 - delta, 0}, {vn, 0});
       const ContactSide b = side(2e7, 0.35, 0.02, m2, {0, 0}, {0, 0});
-      Vec2 shear = Vec2::Zero();
+      TangentialSpring shear;
       const ContactForce f = contact_force(pair_law(a, b), a, b, p, shear, 1e-5);
       const double cn = 2 * zeta * std::sqrt(meff * 1.5 * K * std::sqrt(delta));
       const double expect = std::max(0.0, K * std::pow(delta, 1.5) - cn * vn);
@@ -113,22 +113,72 @@ TEST(ContactLaw, TangentialSpringAndCoulombCap) {
   const double Fn = law.K * std::pow(delta, 1.5);
   {
     const double dt = 1e-5;  // k_s v dt = 0.1 mu Fn: sticks
-    Vec2 shear = Vec2::Zero();
+    TangentialSpring shear;
     const ContactForce f = contact_force(law, a, b, p, shear, dt);
     ASSERT_LT(ks * v * dt, mu * Fn);
     EXPECT_FALSE(f.sliding);
     EXPECT_NEAR(f.on_a.y(), -ks * v * dt, 1e-12 * Fn);
-    EXPECT_NEAR(shear.y(), v * dt, 1e-18);
+    EXPECT_NEAR(shear.s.y(), v * dt, 1e-18);
   }
   {
     const double dt = 1e-3;  // k_s v dt = 10 mu Fn: far past the cap
-    Vec2 shear = Vec2::Zero();
+    TangentialSpring shear;
     const ContactForce f = contact_force(law, a, b, p, shear, dt);
     ASSERT_GT(ks * v * dt, mu * Fn);
     EXPECT_TRUE(f.sliding);
     EXPECT_NEAR(f.on_a.y(), -mu * Fn, 1e-12 * Fn);
     EXPECT_NEAR(f.on_a.x(), Fn, 1e-12 * Fn);
-    EXPECT_NEAR(shear.y(), mu * Fn / ks, 1e-12 * mu * Fn / ks);
+    EXPECT_NEAR(shear.s.y(), mu * Fn / ks, 1e-12 * mu * Fn / ks);
+  }
+}
+
+// Static and kinetic friction (mu_s 0.5, mu_k 0.3; the same pair, slip speed v = 0.2 m/s):
+// - stuck, trial force between mu_k F_n and mu_s F_n: held, not sliding;
+// - stuck, trial beyond mu_s F_n: breaks away, |F_s| = mu_k F_n;
+// - sliding at v >= stick_speed: the kinetic cap again, though the trial is below mu_s F_n;
+// - sliding but slower than stick_speed: held to mu_s again (sticks).
+TEST(ContactLaw, StaticAndKineticFriction) {
+  const double delta = 1e-4, v = 0.2, mu_s = 0.5, mu_k = 0.3;
+  const ContactSide a = side(1e7, 0.25, 0.01, 0.2, {0.015 - delta, 0}, {0, v});
+  const ContactSide b = side(2e7, 0.35, 0.02, 0.6, {0, 0}, {0, 0});
+  const PairLaw law = pair_law(a, b);
+  const double ks = law.shear_stiffness(delta), Fn = law.K * std::pow(delta, 1.5);
+  ContactParameters p;
+  p.friction = true;
+  p.mu = mu_s;
+  p.mu_kinetic = mu_k;
+  p.stick_speed = 1e-3;
+  const double dt_between = 0.4 * Fn / (ks * v);  // trial k_s v dt = 0.4 F_n: in (mu_k, mu_s) F_n
+  const double dt_beyond = 0.6 * Fn / (ks * v);   // 0.6 F_n > mu_s F_n
+  {
+    TangentialSpring shear;
+    const ContactForce f = contact_force(law, a, b, p, shear, dt_between);
+    EXPECT_FALSE(f.sliding);
+    EXPECT_FALSE(shear.sliding);
+    EXPECT_NEAR(f.on_a.y(), -0.4 * Fn, 1e-12 * Fn);
+  }
+  {
+    TangentialSpring shear;
+    const ContactForce f = contact_force(law, a, b, p, shear, dt_beyond);
+    EXPECT_TRUE(f.sliding);
+    EXPECT_TRUE(shear.sliding);
+    EXPECT_NEAR(f.on_a.y(), -mu_k * Fn, 1e-12 * Fn);
+  }
+  {
+    TangentialSpring shear{Vec2::Zero(), true};  // slid in the last step
+    const ContactForce f = contact_force(law, a, b, p, shear, dt_between);
+    EXPECT_TRUE(f.sliding);
+    EXPECT_NEAR(f.on_a.y(), -mu_k * Fn, 1e-12 * Fn);
+  }
+  {
+    ContactSide slow = a;
+    slow.v = {0, 0.5 * p.stick_speed};
+    TangentialSpring shear{Vec2::Zero(), true};
+    const double dt = 0.4 * Fn / (ks * slow.v.y());
+    const ContactForce f = contact_force(law, slow, b, p, shear, dt);
+    EXPECT_FALSE(f.sliding);
+    EXPECT_FALSE(shear.sliding);
+    EXPECT_NEAR(f.on_a.y(), -0.4 * Fn, 1e-12 * Fn);
   }
 }
 
@@ -141,10 +191,10 @@ TEST(ContactLaw, ShearHistoryRotatesWithTheNormal) {
   ContactParameters p;
   p.friction = true;
   p.mu = 10;  // no sliding
-  Vec2 shear(0, 2e-7);  // tangent to the old normal (1, 0)
+  TangentialSpring shear{Vec2(0, 2e-7)};  // tangent to the old normal (1, 0)
   contact_force(pair_law(a, b), a, b, p, shear, 1e-6);
-  EXPECT_NEAR(shear.norm(), 2e-7, 1e-20);
-  EXPECT_NEAR(shear.dot(n), 0.0, 1e-20);
+  EXPECT_NEAR(shear.s.norm(), 2e-7, 1e-20);
+  EXPECT_NEAR(shear.s.dot(n), 0.0, 1e-20);
 }
 
 TEST(ContactLaw, BadInput) {
@@ -156,6 +206,11 @@ TEST(ContactLaw, BadInput) {
         "no coefficient for materials \"a\" and \"b\"");
   fails(two_discs(fx, contact + "[friction]\npairs = [{a = \"a\", b = \"b\", mu = 0.3}, {a = \"b\", b = \"a\", mu = 0.2}]\n"),
         "already given");
+  // A kinetic coefficient above the static one, and a stick speed that is not positive.
+  fails(two_discs(fx, contact + "[friction]\npairs = [{a = \"a\", b = \"b\", mu = 0.3, mu_kinetic = 0.4}]\n"),
+        "mu_kinetic");
+  fails(two_discs(fx, contact + "[friction]\nstick_speed = 0.0\npairs = [{a = \"a\", b = \"b\", mu = 0.3}]\n"),
+        "stick_speed");
   fails(two_discs("\"rigid_bodies\", \"contact.block_wall\"", contact), "at least one block and one fixed body");
   fails(two_discs("\"rigid_bodies\", \"contact.soil_block\"", contact), "needs [[soil]]");
   fails(two_discs("\"contact.block_block\", \"rigid_bodies\"", contact), "list rigid_bodies first");

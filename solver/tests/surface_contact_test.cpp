@@ -82,8 +82,8 @@ TEST(SurfaceLaw, ParticleOnAFlatIsHertzWithTheParticlesSpacing) {
   EXPECT_DOUBLE_EQ(law.h_eq, 0.005);
   const double Es = 1e8 / (2 * (1 - 0.09));
   EXPECT_NEAR(law.K, Es / (3 * std::sqrt(0.005)), 1e-9 * law.K);
-  Vec2 shear = Vec2::Zero();
-  const ContactForce f = contact_force_along(law, {0, 1}, 1e-6, Vec2::Zero(), {}, shear, 1e-6);
+  TangentialSpring shear;
+  const ContactForce f = contact_force_along(law, {0, 1}, 1e-6, Vec2::Zero(), {}, shear, 1e-6, law.m_eff);
   EXPECT_NEAR(f.on_a.y(), law.K * std::pow(1e-6, 1.5), 1e-12 * law.K * 1e-9);
 }
 
@@ -102,6 +102,27 @@ TEST(SurfaceContact, FlatOnFlatCountsEachPassHalf) {
   EXPECT_NEAR(b.force_fast.y(), F, 1e-6 * F);
   EXPECT_NEAR(b.force_fast.x(), 0.0, 1e-9 * F);
   EXPECT_NEAR(b.torque_fast, 0.0, 1e-9 * F * 0.02);
+}
+
+// The contact's dashpots (contact/body_dashpots.hpp): the block above, pressed 1 um in and moving
+// down at v, is damped as one contact of stiffness K = sum of its springs' dF/d delta on the
+// block's mass, C = 2 zeta sqrt(M K), with either model. Surface: the 16 springs of the two passes
+// count half (K = 8 x 1.5 K(s) sqrt(delta)); particles: the 8 block particles sit straight above 8
+// base particles (both rows at x = -0.0175 + 0.005 i), h* = s/2. Round-off of sums of 16 terms.
+TEST(BodyContact, ContactIsDampedAsOneWithTheBodiesReducedMass) {
+  const double delta = 1e-6, v = 1e-3, zeta = 0.3, M = 0.04 * 0.02 * 2700.0, Es = 1e8 / (2 * (1 - 0.09));
+  for (const std::string model : {"surface", "particles"}) {
+    const double h = model == "surface" ? 0.005 : 0.0025;
+    const double K = 8 * 1.5 * Es / (3 * std::sqrt(h)) * std::sqrt(delta);
+    auto force = [&](double speed) {
+      std::string text = block_on_base(-delta, model, "", "[0.0, " + std::to_string(-speed) + "]");
+      text.replace(text.find("damping_ratio = 0.0"), 19, "damping_ratio = " + std::to_string(zeta));
+      Simulation sim(parse_scene(text, "damped.toml"));
+      return sim.state().rigid.bodies[1].force_fast.y();
+    };
+    const double C = (force(v) - force(0)) / v;
+    EXPECT_NEAR(C, 2 * zeta * std::sqrt(M * K), 1e-9 * C) << model;
+  }
 }
 
 TEST(SurfaceContact, BlockHalfInsideAnotherIsAnInputErrorNamingBothAndTheDepth) {

@@ -9,5 +9,5 @@ target_compile_definitions(case_bar_collapse PRIVATE SPH_CASE_DIR="${CMAKE_CURRE
 # 6 % beyond the experiment's (grid-converged 0.411 m, 7 %), the 2 mm level still 3 % short of that.
 vv_add_case(bar_collapse COMMAND case_bar_collapse KIND validation TIER quick TIMEOUT 600
             KNOWN_DEVIATIONS "failure-line angle (displacement > 2 mm) (2 mm)")
-vv_add_case(bar_collapse_full COMMAND case_bar_collapse --full KIND validation TIER full TIMEOUT 14400 THREADS 2
+vv_add_case(bar_collapse_full COMMAND case_bar_collapse KIND validation TIER full TIMEOUT 14400 THREADS 2
             KNOWN_DEVIATIONS "failure-line angle (displacement > 2 mm) (1 mm)" "toe (1 % mass front) (1 mm)")

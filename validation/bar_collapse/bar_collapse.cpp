@@ -206,7 +206,7 @@ int main(int argc, char** argv) {
                   "The solver shall reproduce the final deposit of the aluminium-rod column collapse of Bui et al. "
                   "(2008): toe within 5 %, height at the wall within 3 %, free-surface RMS under 5 % of the initial "
                   "height and failure-line angle within 3 deg of the experiment.");
-  const bool full = has_flag(argc, argv, "--full");
+  const bool full = res.full();
   const std::string path = std::string(SPH_CASE_DIR) + "/bar_collapse.toml";
   const std::string data = std::string(SPH_DATA_DIR) + "/bar_collapse/";
   const Profile surface = read_csv(data + "surface.csv");

@@ -50,15 +50,10 @@ std::string picture(CaseResults& res, const std::string& stem, const std::string
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string level = "coarse", contact;
-  for (int i = 1; i + 1 < argc; ++i) {
+  std::string level = "coarse";
+  for (int i = 1; i + 1 < argc; ++i)
     if (std::string(argv[i]) == "--level") level = argv[i + 1];
-    if (std::string(argv[i]) == "--contact") contact = argv[i + 1];
-  }
-  if (!contact.empty() && contact != "particles" && contact != "surface") {
-    std::fprintf(stderr, "six_block_collapse: --contact must be particles or surface, got '%s'\n", contact.c_str());
-    return 2;
-  }
+  const std::string contact = option_text(argc, argv, "--contact", {"particles", "surface"}, "");  // "": the scene's
   if (level != "coarse" && level != "fine" && level != "finest") {
     std::fprintf(stderr, "six_block_collapse: --level must be coarse (0.5 cm), fine (0.25 cm) or finest (0.125 cm), got '%s'\n",
                  level.c_str());

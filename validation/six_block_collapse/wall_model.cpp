@@ -71,9 +71,14 @@ std::shared_ptr<toml::table> scene_table(const std::string& path, const Inputs& 
     auto& q = *p.as_table();
     const std::string a = *q["a"].value<std::string>(), b = *q["b"].value<std::string>();
     const auto is = [&](const std::string& x, const std::string& y) { return (a == x && b == y) || (a == y && b == x); };
-    if (is("block", "block")) q.insert_or_assign("mu", in.mu_block_block), ++set;
-    else if (is("block", "base")) q.insert_or_assign("mu", in.mu_block_base), ++set;
-    else if (is("block", soil_name)) q.insert_or_assign("mu", in.mu_block_soil), ++set;
+    double mu = NAN;
+    if (is("block", "block")) mu = in.mu_block_block;
+    else if (is("block", "base")) mu = in.mu_block_base;
+    else if (is("block", soil_name)) mu = in.mu_block_soil;
+    if (std::isnan(mu)) continue;
+    q.insert_or_assign("mu", mu);
+    if (in.kinetic_ratio != 1.0) q.insert_or_assign("mu_kinetic", in.kinetic_ratio * mu);
+    ++set;
   }
   if (set != 3)
     throw sph::InputError(path + ": [friction] pairs must hold block-block, block-base and block-" + soil_name +

@@ -21,6 +21,9 @@ struct Inputs {
   double friction_angle_deg = 19.8;
   double unit_weight = 23e3;  // N/m^3
   double young_modulus = 1.5e6;  // Pa
+  // mu_kinetic / mu of the three block coefficients (static and kinetic friction,
+  // data/scenes/README.md [friction]); 1: one coefficient, the paper's model.
+  double kinetic_ratio = 1.0;
 };
 
 struct Options {

@@ -52,16 +52,8 @@ double metric(const std::optional<nlohmann::json>& j, const std::string& name) {
 int main(int argc, char** argv) {
   // --contact particles gathers the study run with the paper's particle contact (cases named
   // *_particles); without it, the scene's surface contact.
-  std::string suffix;
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::string(argv[i]) == "--contact") {
-      const std::string model = argv[i + 1];
-      if (model != "particles" && model != "surface") {
-        std::fprintf(stderr, "six_block_uncertainty: --contact must be particles or surface, got '%s'\n", model.c_str());
-        return 2;
-      }
-      if (model == "particles") suffix = "_particles";
-    }
+  const std::string suffix =
+      option_text(argc, argv, "--contact", {"particles", "surface"}, "surface") == "particles" ? "_particles" : "";
   CaseResults res(argc, argv, "validation",
                   "Propagate the stated input ranges of the six-block wall through the coarse model by a Latin "
                   "hypercube and compare the run-out with the experiment by ASME V&V 20: |E| against u_val.");

@@ -23,13 +23,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const auto index = static_cast<std::size_t>(sample.front());
-  std::string contact;
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::string(argv[i]) == "--contact") contact = argv[i + 1];
-  if (!contact.empty() && contact != "particles" && contact != "surface") {
-    std::fprintf(stderr, "six_block_sample: --contact must be particles or surface, got '%s'\n", contact.c_str());
-    return 2;
-  }
+  const std::string contact = option_text(argc, argv, "--contact", {"particles", "surface"}, "");  // "": the scene's
   const auto point = wall::latin_hypercube(wall::kSamples, wall::kSeed)[index];
   // A point with weaker inputs can move the wall for longer than the nominal 2 s window (point 6 of
   // this design was still moving at 2.1 s with its wall 2.7 cm further out): 6 s after the release.

@@ -18,5 +18,5 @@ list(APPEND quick_deviations "thrust change when the speed is halved [rough, par
 earth_pressure_deviations("0.25 cm" full_deviations)
 vv_add_case(active_earth_pressure COMMAND case_active_earth_pressure KIND verification TIER quick TIMEOUT 1800
             KNOWN_DEVIATIONS ${quick_deviations})
-vv_add_case(active_earth_pressure_full COMMAND case_active_earth_pressure --full KIND verification TIER full TIMEOUT 7200
+vv_add_case(active_earth_pressure_full COMMAND case_active_earth_pressure KIND verification TIER full TIMEOUT 7200
             KNOWN_DEVIATIONS ${full_deviations})

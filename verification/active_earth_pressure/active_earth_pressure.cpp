@@ -209,7 +209,6 @@ Outcome run(const Config& c, const std::string& csv_path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool full = has_flag(argc, argv, "--full");
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     // --explore MODEL ROUGH(0/1) STEPPED(0/1) DX SPEED TRAVEL [free]: one run, printed (not a case run).
@@ -237,6 +236,7 @@ int main(int argc, char** argv) {
                   "contact model (smooth: free-slip base; rough: no-slip base), quasi-statically (the thrust changes by at most 1 % when the wall's speed is "
                   "halved); the six-block wall's stepped face, translated the same way, within 5 % of the "
                   "limit-equilibrium stepped-face idealisation.");
+  const bool full = res.full();
   const double dx = full ? 0.0025 : 0.005;
   const std::string tag = full ? "0.25 cm" : "0.5 cm";
   const double gamma = kUnitWeight;

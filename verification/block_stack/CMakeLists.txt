@@ -1,10 +1,14 @@
 add_executable(case_block_stack block_stack.cpp)
 target_link_libraries(case_block_stack PRIVATE sphcore vv_warnings)
 target_include_directories(case_block_stack PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common)
-# Known deviation (README): on the paper's particle rows the stack rocks (2.5e-5 m, 1.8e-4 rad in
-# the quick window), red in the report; the surface model holds it to 2e-8 m.
-vv_add_case(block_stack COMMAND case_block_stack KIND verification TIER quick TIMEOUT 900
-            KNOWN_DEVIATIONS "max block displacement at rest, base s/1.618 [particles]")
-vv_add_case(block_stack_full COMMAND case_block_stack --full KIND verification TIER full TIMEOUT 7200
-            KNOWN_DEVIATIONS "max block displacement at rest, base s/1.618 [particles]"
-                             "max block displacement at rest, base s [particles]")
+# Known deviations (README): at 0.9 of the tipping limit the stack, dropped onto unloaded contacts,
+# falls (particle model at both stiffnesses, surface model at 6.9 GPa) or still rocks at 5.5 Hz at
+# the end of the window (surface, 69 GPa): the contacts' dashpots damp a slow rocking mode only as
+# zeta omega^2 / omega_c.
+set(stack_deviations "stands, set-back 0.90, E 69 GPa [particles]" "stands, set-back 0.90, E 6.9 GPa [particles]"
+                     "stands, set-back 0.90, E 6.9 GPa [surface]"
+                     "max block displacement at rest, set-back 0.90, E 69 GPa [surface]")
+vv_add_case(block_stack COMMAND case_block_stack KIND verification TIER quick TIMEOUT 1200
+            KNOWN_DEVIATIONS ${stack_deviations})
+vv_add_case(block_stack_full COMMAND case_block_stack KIND verification TIER full TIMEOUT 7200
+            KNOWN_DEVIATIONS ${stack_deviations})

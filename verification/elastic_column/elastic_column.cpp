@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
                   "The solver shall reproduce the static stress profile and settlement of an elastic column "
                   "under gravity (relative L2 error of sigma_yy under 2 % at 40 particles over H) and its "
                   "fundamental period 4H/c_p.");
-  const bool full = has_flag(argc, argv, "--full");
+  const bool full = res.full();
   const std::string scene_path = std::string(SPH_CASE_DIR) + "/column.toml";
   const Scene base = load_scene(scene_path);
   const Material& mat = base.materials[0];

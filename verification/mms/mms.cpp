@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
                   "h/dx to the lattice limiting error of Quinlan et al. (2006) on a manufactured elastic solution, "
                   "that limit shall be the one predicted by the lattice first moment, and the leapfrog shall have "
                   "order 2 +- 0.1 in dt.");
-  const bool full = has_flag(argc, argv, "--full");
+  const bool full = res.full();
   const std::string path = std::string(SPH_CASE_DIR) + "/mms.toml";
   const Scene base = load_scene(path);
   // From the case's own statement of the kernel (reference_kernel.hpp), not the solver's, so a wrong

@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
                   "The solver shall shake an elastic layer on a rigid base (forces.base_motion) as the 1D shear-wave "
                   "solution with the scene's damping: the amplification of the surface's acceleration at the "
                   "fundamental frequency c_s / (4 H) and the transfer function around it, at two resolutions.");
-  const bool full = has_flag(argc, argv, "--full");
+  const bool full = res.full();
   const std::vector<int> levels = full ? std::vector<int>{20, 40, 80} : std::vector<int>{20, 40};
   // Around the fundamental every 2.5 % of f0 (the resonance's half-power width is 2 xi = 10 %), and
   // the flanks.

@@ -5,5 +5,5 @@ target_link_libraries(case_sliding_block PRIVATE sphcore vv_warnings)
 set(sliding_deviations "max distance rel. error, tan(theta) - mu >= 0.1" "stopping distance rel. error")
 vv_add_case(sliding_block COMMAND case_sliding_block KIND verification TIER quick TIMEOUT 400
             KNOWN_DEVIATIONS ${sliding_deviations})
-vv_add_case(sliding_block_full COMMAND case_sliding_block --full KIND verification TIER full
+vv_add_case(sliding_block_full COMMAND case_sliding_block KIND verification TIER full
             KNOWN_DEVIATIONS ${sliding_deviations})

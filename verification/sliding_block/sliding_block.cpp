@@ -38,6 +38,7 @@ struct Setup {
   double end = 0;         // s
   double zeta = kZeta;    // contact damping ratio
   std::string model = "particles";  // [contact] model
+  double mu_k = NAN;      // kinetic coefficient; NaN: none given (kinetic = static)
 };
 
 std::string scene(const Setup& c) {
@@ -61,7 +62,8 @@ std::string scene(const Setup& c) {
     << "[[materials]]\nname = \"block\"\ndensity = " << rho << "\nyoung_modulus = " << E << "\npoisson_ratio = " << nu << '\n'
     << "[[materials]]\nname = \"base\"\ndensity = " << rho << "\nyoung_modulus = " << E << "\npoisson_ratio = " << nu << '\n'
     << "[contact]\ndamping_ratio = " << c.zeta << "\nmodel = \"" << c.model << "\"\n"
-    << "[friction]\npairs = [{a = \"block\", b = \"base\", mu = " << mu << "}]\n"
+    << "[friction]\npairs = [{a = \"block\", b = \"base\", mu = " << mu
+    << (std::isnan(c.mu_k) ? std::string() : ", mu_kinetic = " + std::to_string(c.mu_k)) << "}]\n"
     << "[[bodies]]\nname = \"block\"\nmaterial = \"block\"\nboundary_spacing = " << c.s_block << '\n'
     << "velocity = [" << c.v0 << ", 0.0]\n"
     << "rectangle = {min = [0.0, " << y0 << "], max = [" << W << ", " << y0 + H << "]}\n"
@@ -126,8 +128,8 @@ int main(int argc, char** argv) {
                   "A rigid block on a plane inclined at theta with mu = 0.6 shall slide with x = g (sin - mu cos) t^2/2 "
                   "(distance error < 2 % when tan(theta) - mu >= 0.1) and shall not creep (< 1e-6 m over 1 s after 0.1 s "
                   "of settling) when tan(theta) < mu - 0.05; on a flat plane it shall stop after v0^2/(2 mu g).");
+  const bool full = res.full();
   gsl_set_error_handler_off();
-  const bool full = has_flag(argc, argv, "--full");
   const std::string src = "Newton's law with Coulomb friction (derived, README)";
   // The base spacing 0.005/1.618: incommensurate with the block's, so the bottom particles meet
   // the base bumps in every phase (see README: the commensurate choice interlocks).
@@ -262,6 +264,45 @@ int main(int argc, char** argv) {
     res.add({"speed at the end (stopped)" + tag, std::abs(r.v.back()), 0.0, 0, "m/s", "", Check::info});
     stop_error[model] = (d - d_ref) / d_ref;
     std::printf("  %s stop: distance %.6e m (v0^2/2mu g = %.6e), final speed %.2e\n", model.c_str(), d, d_ref, r.v.back());
+  }
+  // Static and kinetic friction (surface model): mu_s = mu = 0.6, mu_k = 0.45 (kinetic 25 % below
+  // static, inside the 10-30 % commonly measured for metal on metal). Held by mu_s where
+  // mu_k < tan(theta) < mu_s; sliding at g (sin - mu_k cos) once tan(theta) > mu_s; a push on the
+  // flat stops after v0^2 / (2 mu_k g). Tolerances as for the one-coefficient metrics above.
+  {
+    constexpr double mu_k = 0.45;
+    const std::string src_k = "Newton's law with Coulomb friction, static and kinetic (derived, README)";
+    double creep = 0, worst = 0;
+    for (double tn : {0.50, 0.55}) {  // between mu_k and mu_s - 0.05
+      Setup c{std::atan(tn), s_b, s_main, 0, 1.1};
+      c.model = "surface";
+      c.mu_k = mu_k;
+      const Run r = run(c);
+      creep = std::max(creep, std::abs(at(r, 1.1) - at(r, 0.1)));
+      std::printf("  kinetic: tan %.2f (mu_k %.2f, mu_s %.2f): creep %.3e m\n", tn, mu_k, mu, std::abs(at(r, 1.1) - at(r, 0.1)));
+    }
+    for (double th_deg : {38.0, 45.0}) {  // tan - mu_s = 0.18, 0.4
+      const double th = th_deg * deg;
+      Setup c{th, s_b, s_main, 0, T};
+      c.model = "surface";
+      c.mu_k = mu_k;
+      const Run r = run(c);
+      const double x_an = 0.5 * g * (std::sin(th) - mu_k * std::cos(th)) * T * T;
+      const double err = std::abs(at(r, T) - x_an) / x_an;
+      worst = std::max(worst, err);
+      std::printf("  kinetic: theta %.0f: x(%.1f s) %.6e, g (sin - mu_k cos) T^2/2 = %.6e, err %.3e\n", th_deg, T, at(r, T), x_an, err);
+    }
+    const double v0 = 0.5, d_ref = v0 * v0 / (2 * mu_k * g);
+    Setup c{0.0, s_b, s_main, v0, 0.3};
+    c.model = "surface";
+    c.mu_k = mu_k;
+    const Run r = run(c);
+    const double stop_err = std::abs(r.x.back() - d_ref) / d_ref;
+    std::printf("  kinetic stop: %.6e m (v0^2/2 mu_k g = %.6e), err %.3e\n", r.x.back(), d_ref, stop_err);
+    res.add({"kinetic: max creep over 1 s, mu_k < tan(theta) < mu_s - 0.05 [surface]", creep, 0.0, 1e-6, "m", src_k, Check::at_most});
+    res.add({"kinetic: max distance rel. error, tan(theta) - mu_s >= 0.1 [surface]", worst, 0.0, 0.02, "-", src_k, Check::at_most});
+    res.add({"kinetic: stopping distance rel. error [surface]", stop_err, 0.0, 0.02, "-", "v0^2/(2 mu_k g) (derived)", Check::at_most});
+    res.extra()["parameters_kinetic"] = {{"mu_static", mu}, {"mu_kinetic", mu_k}, {"stick_speed_m_s", 1e-3}};
   }
   // The contact model review: a row per model (the report's "Contact model review" section).
   {

@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
                   "The solver shall run a cohesionless Drucker-Prager soil block (the paper's model ground) "
                   "released against a free face through large deformation to rest, without NaN, without a particle "
                   "escaping, and with every particle's stress inside the yield surface to round-off after every update.");
-  const bool full = has_flag(argc, argv, "--full");
+  const bool full = res.full();
   const std::string path = std::string(SPH_CASE_DIR) + "/collapse.toml";
   const double dx = full ? 0.0025 : 0.00625;  // quick: 16 particles over the height
 

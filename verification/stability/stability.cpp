@@ -173,9 +173,6 @@ void resume(CaseResults& res) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string which;
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::string(argv[i]) == "--which") which = argv[i + 1];
   const std::map<std::string, std::pair<std::string, void (*)(CaseResults&)>> cases = {
       {"cfl_sweep", {"The solver shall run stably up to the documented CFL factor 1.0 and, above the stable "
                      "limit, stop with a guard diagnosis instead of writing NaN.", cfl_sweep}},
@@ -185,7 +182,9 @@ int main(int argc, char** argv) {
       {"resume", {"The solver shall resume from a checkpoint to the same state as an uninterrupted run, bit for bit.",
                   resume}},
   };
-  const auto it = cases.find(which);
+  std::vector<std::string> names;
+  for (const auto& [name, c] : cases) names.push_back(name);
+  const auto it = cases.find(option_text(argc, argv, "--which", names, ""));
   if (it == cases.end()) {
     std::fprintf(stderr, "usage: case_stability --which cfl_sweep|long_rest|reproducibility|resume --case N --results D\n");
     return 2;

@@ -5,4 +5,4 @@ foreach(which stiff_stack fast_impact)
 endforeach()
 vv_add_case(stability_tensile_instability COMMAND case_stability_contact --which tensile_instability
             KIND stability TIER quick TIMEOUT 600)
-vv_add_case(stability_stiff_stack_full COMMAND case_stability_contact --which stiff_stack --full KIND stability TIER full)
+vv_add_case(stability_stiff_stack_full COMMAND case_stability_contact --which stiff_stack KIND stability TIER full)

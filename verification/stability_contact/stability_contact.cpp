@@ -356,10 +356,6 @@ void tensile_instability(CaseResults& res, bool) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string which;
-  const bool full = has_flag(argc, argv, "--full");
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::string(argv[i]) == "--which") which = argv[i + 1];
   const std::map<std::string, std::pair<std::string, void (*)(CaseResults&, bool)>> cases = {
       {"stiff_stack", {"Six aluminium blocks (69 GPa) stacked on a fixed base against a fixed stopper shall rest (1 s full, 0.2 s quick) "
                        "under gravity without blow-up, with block drift under 1e-4 m and bounded energy.", stiff_stack}},
@@ -368,12 +364,15 @@ int main(int argc, char** argv) {
       {"tensile_instability", {"An elastic plate in tension with the artificial stress on shall keep its minimum pair "
                                "distance above 0.5 dx; the run without it is reported.", tensile_instability}},
   };
-  const auto it = cases.find(which);
+  std::vector<std::string> names;
+  for (const auto& [name, c] : cases) names.push_back(name);
+  const auto it = cases.find(option_text(argc, argv, "--which", names, ""));
   if (it == cases.end()) {
     std::fprintf(stderr, "usage: case_stability_contact --which stiff_stack|fast_impact|tensile_instability [--full] --case N --results D\n");
     return 2;
   }
   CaseResults res(argc, argv, "stability", it->second.first);
+  const bool full = res.full();
   it->second.second(res, full);
   return res.write();
 }

@@ -232,9 +232,9 @@ int main(int argc, char** argv) {
                   "growing slowly, shall start to slide at mu_base W (within 2 %), at its base, with each contact model.");
   double rate = 20;  // N/m/s (README: the onset is found within 0.9 % of mu W at this rate)
   for (double r : res.option_values(argc, argv, "--rate", Range::positive())) rate = r;
-  std::vector<std::string> models = {"particles", "surface"};
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::string(argv[i]) == "--model") models = {argv[i + 1]};
+  const std::string model = option_text(argc, argv, "--model", {"particles", "surface", "both"}, "both");
+  const std::vector<std::string> models =
+      model == "both" ? std::vector<std::string>{"particles", "surface"} : std::vector<std::string>{model};
   const StackWall w = read_wall(scene);
   double W = 0;
   for (std::size_t k = 1; k < w.bodies.size(); ++k) W += weight(w, k);
