@@ -1,7 +1,7 @@
 // sph: the solver's command line.  sph run SCENE.toml [--out DIR] [--end T] [--resume DIR]
 //                                    sph effects   (lists the effects a scene may name)
 #include "core/error.hpp"
-#include "run/effect_registry.hpp"
+#include "scene/effect_catalogue.hpp"
 #include "run/openmp_defaults.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
   try {
     if (cmd == "run") return run(argc, argv);
     if (cmd == "effects") {
-      for (const auto& [name, e] : sph::effect_registry()) std::printf("%-40s %s\n", name.c_str(), e.description.c_str());
+      for (const auto& [name, e] : sph::effect_catalogue()) std::printf("%-40s %s\n", name.c_str(), e.description.c_str());
       return 0;
     }
     if (cmd == "--help" || cmd == "-h") {

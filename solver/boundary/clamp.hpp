@@ -3,7 +3,7 @@
 // are (velocity zero at every kick, so they never move) while they keep their place in every SPH
 // sum, so the free part of the body meets a built-in end through its own material, as in the
 // oscillating plate of Gray, Monaghan & Swift (2001) whose root is held in a clamp region.
-#include "run/effect.hpp"
+#include "state/effect.hpp"
 #include "scene/scene.hpp"
 
 #include <vector>

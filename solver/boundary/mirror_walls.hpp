@@ -34,7 +34,7 @@
 // images' shear leaves short of tan(phi) N, capped so that it stops the sliding within a step and
 // never reverses it (phi = 0 for elastic soil). A free-slip wall is frictionless. A particle found
 // behind a wall still stops the run.
-#include "run/effect.hpp"
+#include "state/effect.hpp"
 #include "scene/scene.hpp"
 
 namespace sph {

@@ -5,7 +5,7 @@
 // periodic continuum: no boundary error (the MMS case V1 needs exactly that).
 // Section [periodic]: min = [x, y] (m, the box corner; default domain.min), period = [Lx, Ly] (m).
 // Positions are wrapped back into the box in the drift hook (x0 keeps the unwrapped origin).
-#include "run/effect.hpp"
+#include "state/effect.hpp"
 #include "scene/scene.hpp"
 
 namespace sph {

@@ -17,7 +17,7 @@
 // of bodies (eqs 20, 24), so the normal shares serve both. The bounce of a body on its contact
 // then has the damping ratio set (Cundall & Strack 1979 define the contact's damping with the two
 // bodies' masses; so does the relation between damping ratio and restitution of Tsuji et al. 1992).
-#include "rigid/rigid_body.hpp"
+#include "body/rigid_body.hpp"
 
 #include <cstddef>
 #include <vector>

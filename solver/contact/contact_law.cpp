@@ -41,7 +41,7 @@ PairLaw surface_law(const ContactSide& particle, const ContactSide& body) {
 }
 
 ContactForce contact_force(const PairLaw& law, const ContactSide& a, const ContactSide& b,
-                           const ContactParameters& p, TangentialSpring& shear, double dt) {
+                           const ContactParameters& p, Vec2& shear, double dt) {
   const Vec2 dx = a.x - b.x;
   const double d = dx.norm();
   if (!(d < law.reach) || d == 0.0) return {};
@@ -49,7 +49,7 @@ ContactForce contact_force(const PairLaw& law, const ContactSide& a, const Conta
 }
 
 ContactForce contact_force_along(const PairLaw& law, const Vec2& n, double delta, const Vec2& vrel,
-                                 const ContactParameters& p, TangentialSpring& shear, double dt, double dashpot_mass) {
+                                 const ContactParameters& p, Vec2& shear, double dt, double dashpot_mass) {
   ContactForce r;
   if (!(delta > 0)) return r;
   r.active = true;
@@ -64,25 +64,23 @@ ContactForce contact_force_along(const PairLaw& law, const Vec2& n, double delta
   if (!p.friction) return r;
 
   // eq. 25: rotate the stored displacement into the current tangent plane, keep its length.
-  const double len = shear.s.norm();
-  Vec2 s = shear.s - shear.s.dot(n) * n;
+  const double len = shear.norm();
+  Vec2 s = shear - shear.dot(n) * n;
   if (const double sl = s.norm(); sl > 0) s *= len / sl;
   const Vec2 vs = vrel - vn * n;
   s += dt * vs;
   const double ks = law.shear_stiffness(delta);
   const double cs = 2 * p.tangential_damping_ratio * std::sqrt(dashpot_mass * ks);  // eq. 26 (c_s)
   Vec2 fs = -ks * s - cs * vs;                                                   // eq. 23
-  // eq. 27 with static and kinetic coefficients (header): the limit that holds the spring now.
-  const bool slipping = shear.sliding && vs.norm() >= p.stick_speed;
-  const double mu_k = std::isnan(p.mu_kinetic) ? p.mu : p.mu_kinetic;
-  const double hold = (slipping ? mu_k : p.mu) * r.normal;
-  if (const double fl = fs.norm(); fl > hold) {
-    fs *= mu_k * r.normal / fl;
+  // eq. 27, static or kinetic by the slip speed (header).
+  const double mu = std::isnan(p.mu_kinetic) || vs.norm() < p.stick_speed ? p.mu : p.mu_kinetic;
+  const double cap = mu * r.normal;
+  if (const double fl = fs.norm(); fl > cap) {
+    fs *= cap / fl;
     s = -fs / ks;
     r.sliding = true;
   }
-  shear.s = s;
-  shear.sliding = r.sliding;
+  shear = s;
   r.on_a += fs;
   r.energy += 0.5 * ks * s.squaredNorm();
   return r;

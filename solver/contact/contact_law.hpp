@@ -21,10 +21,10 @@
 //   plane keeping its length; F_s = -k_s delta_s - c_s v_s (eq. 23); if |F_s| > mu F_n then
 //   F_s = mu F_n F_s/|F_s| and delta_s = -F_s / k_s (eq. 27: the spring is reset to the cap while
 //   sliding, keeping its direction).
-//   Static and kinetic friction (beyond the paper, which has one mu): a spring that is stuck holds
-//   up to mu_s F_n; beyond it the pair slides, capped at mu_k F_n. A sliding spring stays at the
-//   kinetic cap while its slip speed |v_s| is at least stick_speed, and is held to mu_s again once
-//   |v_s| falls below it (Karnopp 1985's velocity window for stick). mu_k = mu_s is eq. 27.
+//   Static and kinetic friction (beyond the paper, which has one mu): the cap is mu_s F_n while the
+//   pair's slip speed |v_s| is below stick_speed and mu_k F_n at or above it (Karnopp 1985's
+//   velocity window for stick: inside it the pair sticks up to the static limit, outside it slides
+//   at the kinetic one). mu_k = mu_s is eq. 27.
 #include "core/particles.hpp"
 #include "scene/scene.hpp"
 
@@ -62,14 +62,7 @@ struct ContactParameters {
   bool friction = false;
   double mu = 0;                        // static coefficient mu_s
   double mu_kinetic = NAN;              // mu_k <= mu_s; NaN: = mu (one coefficient, eq. 27)
-  double stick_speed = 0;               // m/s: slip speed below which a sliding spring sticks again
-};
-
-// The tangential spring of a pair (eq. 25) and whether it slid in the step that set it.
-struct TangentialSpring {
-  Vec2 s = Vec2::Zero();
-  bool sliding = false;
-  bool held() const { return sliding || s.squaredNorm() > 0; }  // worth keeping between steps
+  double stick_speed = 0;               // m/s: below this slip speed the static coefficient holds
 };
 
 struct ContactForce {
@@ -81,14 +74,14 @@ struct ContactForce {
   bool sliding = false;
 };
 
-// `shear` is the pair's tangential spring (delta_s of eq. 25 and its stick/slip state): read and
-// updated when friction is on; ignored otherwise. dt is the step that moved the pair to its current positions.
+// `shear` is the pair's tangential spring displacement delta_s (eq. 25): read and updated when
+// friction is on; ignored otherwise. dt is the step that moved the pair to its current positions.
 ContactForce contact_force(const PairLaw& law, const ContactSide& a, const ContactSide& b,
-                           const ContactParameters& p, TangentialSpring& shear, double dt);
+                           const ContactParameters& p, Vec2& shear, double dt);
 // The same law for a contact whose geometry the caller found: unit normal n (pointing toward side
 // a), overlap delta (no contact unless > 0) and relative velocity v_a - v_b at the contact; the
 // dashpots act on dashpot_mass (m* of eqs 22, 26) instead of law.m_eff.
 ContactForce contact_force_along(const PairLaw& law, const Vec2& n, double delta, const Vec2& vrel,
-                                 const ContactParameters& p, TangentialSpring& shear, double dt, double dashpot_mass);
+                                 const ContactParameters& p, Vec2& shear, double dt, double dashpot_mass);
 
 }  // namespace sph

@@ -2,7 +2,7 @@
 
 #include "core/error.hpp"
 #include "io/binary.hpp"
-#include "rigid/body_spec.hpp"
+#include "body/body_spec.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -144,15 +144,12 @@ bool ContactSetup::covers(const RigidBody& a, const RigidBody& b) const {
 void save_springs(std::ostream& o, const Springs& springs, double max_overlap, double energy) {
   std::vector<std::uint64_t> keys;
   std::vector<Vec2> values;
-  std::vector<std::uint8_t> sliding;
   for (const auto& [k, v] : springs) {
     keys.push_back(k);
-    values.push_back(v.s);
-    sliding.push_back(v.sliding ? 1 : 0);
+    values.push_back(v);
   }
   binary::put(o, keys);
   binary::put(o, values);
-  binary::put(o, sliding);
   binary::put(o, max_overlap);
   binary::put(o, energy);
 }
@@ -160,16 +157,13 @@ void save_springs(std::ostream& o, const Springs& springs, double max_overlap, d
 void restore_springs(std::istream& i, Springs& springs, double& max_overlap, double& energy) {
   std::vector<std::uint64_t> keys;
   std::vector<Vec2> values;
-  std::vector<std::uint8_t> sliding;
   binary::get(i, keys);
   binary::get(i, values);
-  binary::get(i, sliding);
   binary::get(i, max_overlap);
   binary::get(i, energy);
-  if (keys.size() != values.size() || keys.size() != sliding.size())
-    throw std::runtime_error("checkpoint is corrupt (contact history)");
+  if (keys.size() != values.size()) throw std::runtime_error("checkpoint is corrupt (contact history)");
   springs.clear();
-  for (std::size_t k = 0; k < keys.size(); ++k) springs.emplace(keys[k], TangentialSpring{values[k], sliding[k] != 0});
+  for (std::size_t k = 0; k < keys.size(); ++k) springs.emplace(keys[k], values[k]);
 }
 
 }  // namespace sph

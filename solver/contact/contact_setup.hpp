@@ -5,8 +5,8 @@
 // the per-pair parameters and which pairs of bodies a kind of contact covers.
 #include "contact/contact_law.hpp"
 #include "contact/friction.hpp"
-#include "rigid/rigid_body.hpp"
-#include "run/state.hpp"
+#include "body/rigid_body.hpp"
+#include "state/state.hpp"
 #include "scene/scene.hpp"
 
 #include <cstdint>
@@ -58,7 +58,7 @@ class ContactSetup {
 
 // Checkpoint of a contact effect's history: its tangential springs keyed by pair, the largest
 // overlap of the last step (it sets the stable step) and the stored energy.
-using Springs = std::unordered_map<std::uint64_t, TangentialSpring>;
+using Springs = std::unordered_map<std::uint64_t, Vec2>;
 void save_springs(std::ostream& o, const Springs& springs, double max_overlap, double energy);
 void restore_springs(std::istream& i, Springs& springs, double& max_overlap, double& energy);
 

@@ -4,9 +4,9 @@
 // pair of materials. The effect itself has no hooks: the contact effects read the same table and
 // refuse to run when a pair of materials that can touch has no coefficient.
 // A pair may also give a kinetic coefficient, mu_kinetic in [0, mu] (mu is then the static one):
-// a sliding contact is capped at mu_kinetic and sticks again below [friction] stick_speed
-// (contact/contact_law.hpp). Without it kinetic = static, the paper's one coefficient.
-#include "run/effect.hpp"
+// a contact slipping at [friction] stick_speed or faster is capped at mu_kinetic, a slower one at
+// mu (contact/contact_law.hpp). Without it kinetic = static, the paper's one coefficient.
+#include "state/effect.hpp"
 #include "scene/scene.hpp"
 
 #include <map>

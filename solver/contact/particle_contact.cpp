@@ -17,7 +17,7 @@ ParticleContact::ParticleContact(const Scene& scene, Kind kind) : setup_(scene, 
 // boundary indices alone.
 void ParticleContact::soil_removed(State& s, const std::vector<std::size_t>& new_index, std::size_t old_count) {
   if (setup_.kind != Kind::soil_block) return;
-  Springs next;
+  std::unordered_map<std::uint64_t, Vec2> next;
   for (const auto& [k, v] : shear_) {
     const auto a = static_cast<std::size_t>(k >> 32), b = static_cast<std::size_t>(k & 0xffffffffu);
     if (a >= old_count || b < old_count || new_index[a] == kRemoved) continue;
@@ -88,7 +88,7 @@ void ParticleContact::soil_forces(State& s) {
   RigidBodies& rigid = s.rigid;
   const BoundaryParticles& P = rigid.particles;
   const std::size_t ns = s.boundary_offset();
-  Springs next;
+  std::unordered_map<std::uint64_t, Vec2> next;
   next.reserve(shear_.size());
   for (std::size_t i = 0; i < P.size(); ++i) {
     const auto bi = static_cast<std::size_t>(P.body[i]);
@@ -106,7 +106,7 @@ void ParticleContact::soil_forces(State& s) {
       a.v = s.soil.v[j];
       const ContactParameters p = setup_.parameters(mat, Bi.material);
       const std::uint64_t k = key(j, ns + i);
-      TangentialSpring shear;
+      Vec2 shear = Vec2::Zero();
       if (p.friction)
         if (auto f = shear_.find(k); f != shear_.end()) shear = f->second;
       const ContactForce f = contact_force(pair_law(a, b), a, b, p, shear, s.dt);
@@ -128,7 +128,7 @@ void ParticleContact::soil_forces(State& s) {
 // pairs once (a > b), block-wall pairs with b the block's particle. Springs carry over by pair.
 void ParticleContact::rebuild_candidates(const State& s) {
   for (const auto& c : candidates_)
-    if (c.shear.held()) shear_[key(c.a, c.b)] = c.shear;
+    if (c.shear.squaredNorm() > 0) shear_[key(c.a, c.b)] = c.shear;
   std::vector<Candidate> next;
   const BoundaryParticles& P = s.rigid.particles;
   const std::size_t ns = s.boundary_offset(), ghosts = s.ghost_offset();
@@ -143,7 +143,7 @@ void ParticleContact::rebuild_candidates(const State& s) {
       const bool wanted = setup_.covers(Bi, Bj) && (setup_.kind == Kind::block_block ? j > i : Bj.wall());
       if (!wanted) continue;
       const ContactSide a = setup_.body_side(s, static_cast<std::size_t>(P.body[j])), b = setup_.body_side(s, static_cast<std::size_t>(P.body[i]));
-      Candidate c{static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(i), TangentialSpring{}, pair_law(a, b),
+      Candidate c{static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(i), Vec2::Zero(), pair_law(a, b),
                   setup_.parameters(Bj.material, Bi.material)};
       if (auto f = shear_.find(key(j, i)); f != shear_.end()) c.shear = f->second;
       next.push_back(c);
@@ -172,7 +172,7 @@ void ParticleContact::body_pair_forces(State& s) {
     Candidate& c = candidates_[k];
     const Vec2 dx = P.x[c.a] - P.x[c.b];
     if (!(overlap_[k] > 0) || dx.isZero(0.0)) {
-      c.shear = {};  // the pair separated: its history is dropped
+      c.shear.setZero();  // the pair separated: its history is dropped
       continue;
     }
     const double m = dashpots_.mass(body(s, c.a), body(s, c.b), c.law.normal_stiffness(overlap_[k]));
@@ -190,7 +190,7 @@ void ParticleContact::body_pair_forces(State& s) {
 void ParticleContact::save(std::ostream& o) const {
   Springs all = shear_;
   for (const auto& c : candidates_)
-    if (c.shear.held()) all[key(c.a, c.b)] = c.shear;
+    if (c.shear.squaredNorm() > 0) all[key(c.a, c.b)] = c.shear;
   save_springs(o, all, max_overlap_, energy_);
 }
 

@@ -18,7 +18,7 @@
 // so the limit follows the stiffness actually reached (the Hertz tangent grows as sqrt(delta)).
 #include "contact/body_dashpots.hpp"
 #include "contact/contact_setup.hpp"
-#include "run/effect.hpp"
+#include "state/effect.hpp"
 #include "scene/scene.hpp"
 
 #include <cstdint>
@@ -57,10 +57,10 @@ class ParticleContact : public Effect {
 
   ContactSetup setup_;
   std::vector<std::pair<ContactSide, ContactSide>> classes_;  // one per kind of pair that can occur
-  Springs shear_;             // eq. 25 per pair (soil pairs; saved state)
+  std::unordered_map<std::uint64_t, Vec2> shear_;             // eq. 25 per pair (soil pairs; saved state)
   struct Candidate {
     std::uint32_t a, b;  // boundary particle indices: a the other body's, b the block's
-    TangentialSpring shear;  // eq. 25
+    Vec2 shear;          // eq. 25
     PairLaw law;         // constant for the pair: set when the list is rebuilt
     ContactParameters parameters;
   };

@@ -1,7 +1,7 @@
 #include "contact/surface_contact.hpp"
 
 #include "core/error.hpp"
-#include "rigid/geometry.hpp"
+#include "body/geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -51,7 +51,7 @@ void SurfaceContact::soil_removed(State&, const std::vector<std::size_t>& new_in
   if (setup_.kind != ContactKind::soil_block) return;
   Springs all = shear_, next;
   for (const auto& c : candidates_)
-    if (c.shear.held()) all[key(c.particle, c.body)] = c.shear;
+    if (c.shear.squaredNorm() > 0) all[key(c.particle, c.body)] = c.shear;
   for (const auto& [k, v] : all) {
     const auto a = static_cast<std::size_t>(k >> 32);
     if (new_index[a] != kRemoved) next.emplace(key(new_index[a], k & 0xffffffffu), v);
@@ -77,7 +77,7 @@ double SurfaceContact::stable_dt(const State&) const {
 // body's particles may touch that body's outline before the list is rebuilt.
 void SurfaceContact::rebuild(const State& s) {
   for (const auto& c : candidates_)
-    if (c.shear.held()) shear_[key(c.particle, c.body)] = c.shear;
+    if (c.shear.squaredNorm() > 0) shear_[key(c.particle, c.body)] = c.shear;
   const auto& bodies = s.rigid.bodies;
   const BoundaryParticles& P = s.rigid.particles;
   const std::size_t ns = s.boundary_offset(), ghosts = s.ghost_offset();
@@ -121,7 +121,7 @@ void SurfaceContact::rebuild(const State& s) {
     }
     const ContactSide tgt = setup_.body_side(s, b);
     Candidate c{p, b, weight, B.disc_radius > 0 ? pair_law(src, tgt) : surface_law(src, tgt),
-                setup_.parameters(material, B.material), TangentialSpring{}};
+                setup_.parameters(material, B.material), Vec2::Zero()};
     if (auto f = shear_.find(k); f != shear_.end()) c.shear = f->second;
     next.push_back(c);
   }
@@ -192,7 +192,7 @@ void SurfaceContact::forces(State& s) {
       t.vrel = va - B.velocity_at_offset(r);  // eq. 18 at the contact point
     }
     if (!(t.delta > 0)) {
-      c.shear = {};  // apart: the history is dropped
+      c.shear.setZero();  // apart: the history is dropped
       continue;
     }
     if (!soil)
@@ -230,7 +230,7 @@ void SurfaceContact::forces(State& s) {
 void SurfaceContact::save(std::ostream& o) const {
   Springs all = shear_;
   for (const auto& c : candidates_)
-    if (c.shear.held()) all[key(c.particle, c.body)] = c.shear;
+    if (c.shear.squaredNorm() > 0) all[key(c.particle, c.body)] = c.shear;
   save_springs(o, all, max_overlap_, energy_);
 }
 

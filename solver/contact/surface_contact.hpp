@@ -18,11 +18,11 @@
 // The force acts at the contact point on the outline, on both bodies, so a friction force carries
 // no spurious moment between them. Candidates (a particle and a body) come from the shared
 // neighbour list, whose radius covers the disc's radius plus the largest gap between the outline
-// and the body's own particles (rigid/geometry.hpp: outline_cover); they are kept with the list
+// and the body's own particles (body/geometry.hpp: outline_cover); they are kept with the list
 // and carry their tangential springs.
 #include "contact/body_dashpots.hpp"
 #include "contact/contact_setup.hpp"
-#include "run/effect.hpp"
+#include "state/effect.hpp"
 
 #include <cstdint>
 #include <unordered_map>
@@ -56,7 +56,7 @@ class SurfaceContact : public Effect {
     double weight;           // 1/2 between two polygons (both passes), else 1
     PairLaw law;
     ContactParameters parameters;
-    TangentialSpring shear;  // eq. 25
+    Vec2 shear;          // eq. 25
   };
   std::uint64_t key(std::size_t particle, std::size_t body) const {
     return (static_cast<std::uint64_t>(particle) << 32) | body;
@@ -77,7 +77,7 @@ class SurfaceContact : public Effect {
   std::vector<Touch> touches_;
   BodyDashpots dashpots_;
   std::vector<std::pair<double, double>> rotation_;  // cos, sin of each body's angle
-  Springs shear_;  // springs between a rebuild and the next / a restore
+  std::unordered_map<std::uint64_t, Vec2> shear_;  // springs between a rebuild and the next / a restore
   std::uint64_t generation_ = 0;
   bool built_ = false;
   double energy_ = 0, max_overlap_ = 0;

@@ -17,7 +17,7 @@
 //   record:    file = CSV (relative to the scene file), header "time_s,ax,ay", then rows; units =
 //              "m/s2" | "g" (multiplied by 9.80665); scale (default 1); linear interpolation
 //              (GSL), zero before the first and after the last row.
-#include "run/effect.hpp"
+#include "state/effect.hpp"
 #include "scene/scene.hpp"
 
 #include <memory>

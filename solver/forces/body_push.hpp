@@ -8,7 +8,7 @@
 //   start     N/m, >= 0, default 0: the total at t = 0
 //   rate      N/m/s, >= 0: how fast the total grows
 //   direction [x, y], default [1, 0]: the load's direction (normalised)
-#include "run/effect.hpp"
+#include "state/effect.hpp"
 #include "scene/scene.hpp"
 
 #include <string>

@@ -2,7 +2,7 @@
 // Viscous (mass-proportional) damping a -= c v for settling phases (dynamic relaxation), on soil
 // and moving bodies, active until a scene-set time. Not physics: a scene uses it to reach a static
 // state, and the summary reports the energy it removed.
-#include "run/effect.hpp"
+#include "state/effect.hpp"
 #include "scene/scene.hpp"
 
 #include <cmath>

@@ -1,6 +1,6 @@
 #pragma once
 // Body force rho g of eq. 1 on soil, and M g on moving rigid bodies (eq. 14).
-#include "run/effect.hpp"
+#include "state/effect.hpp"
 #include "scene/scene.hpp"
 
 namespace sph {

@@ -8,7 +8,7 @@
 // (w_s: the frequency of the free shear wave of this shape). Effect `forces.manufactured`, section
 // [manufactured]: amplitude (m), wavelength (m), angular_frequency (rad/s); it sets the initial
 // state u, v, sigma of the solution at t = 0 and adds b at every step.
-#include "run/effect.hpp"
+#include "state/effect.hpp"
 #include "scene/scene.hpp"
 
 #include <cmath>

@@ -3,7 +3,7 @@
 // harmonic oscillator about x0 + offset. A verification effect (the leapfrog's order in dt through
 // the real time loop, case V1); no physical soil feels it. Section [spring]: angular_frequency
 // (rad/s), offset = [dx, dy] (m, the rest position relative to the initial one).
-#include "run/effect.hpp"
+#include "state/effect.hpp"
 #include "scene/scene.hpp"
 
 namespace sph {

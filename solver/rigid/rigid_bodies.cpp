@@ -1,7 +1,7 @@
 #include "rigid/rigid_bodies.hpp"
 
 #include "core/error.hpp"
-#include "rigid/geometry.hpp"
+#include "body/geometry.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,8 +7,8 @@
 // leapfrog, drift R += V dt, theta += Omega dt, then places the boundary particles rigidly
 // (eq. 18: x_i = R + Rot(theta) r_i, v_i = V + Omega x (x_i - R)). In 2D the rotation update is
 // exact for the half-step Omega, so |Omega| and particle distances are kept to round-off.
-#include "rigid/body_spec.hpp"
-#include "run/effect.hpp"
+#include "body/body_spec.hpp"
+#include "state/effect.hpp"
 #include "scene/scene.hpp"
 
 namespace sph {

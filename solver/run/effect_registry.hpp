@@ -1,8 +1,8 @@
 #pragma once
-// The factory: a map from effect name (as written in a scene's `effects` list) to its constructor
-// and the scene sections it reads. The only place that knows every effect.
-#include "run/effect.hpp"
+// The factory: a map from effect name (as written in a scene's `effects` list) to its constructor.
+// The only place that knows every effect's type; what each reads is scene/effect_catalogue.hpp.
 #include "scene/scene.hpp"
+#include "state/effect.hpp"
 
 #include <functional>
 #include <map>
@@ -12,13 +12,9 @@
 
 namespace sph {
 
-struct EffectEntry {
-  std::string description;
-  std::vector<std::string> sections;  // scene sections this effect reads (its parameters)
-  std::function<std::unique_ptr<Effect>(const Scene&)> make;
-};
+using EffectMaker = std::function<std::unique_ptr<Effect>(const Scene&)>;
 
-const std::map<std::string, EffectEntry>& effect_registry();
+const std::map<std::string, EffectMaker>& effect_makers();
 // Builds the named effects in the scene's order; throws InputError for an unknown name.
 std::vector<std::unique_ptr<Effect>> make_effects(const Scene& scene);
 

@@ -2,7 +2,7 @@
 // The time loop: leapfrog (kick-drift-kick) over the effects a scene names, with the shared
 // neighbour search, the stable time step, run-time guards, output cadence and progress.
 #include "neighbours/verlet_skin.hpp"
-#include "run/effect.hpp"
+#include "state/effect.hpp"
 #include "run/thread_governor.hpp"
 #include "scene/scene.hpp"
 

@@ -2,8 +2,8 @@
 
 #include "core/count_limits.hpp"
 #include "core/error.hpp"
-#include "run/effect_registry.hpp"
 #include "scene/cfl_override.hpp"
+#include "scene/effect_catalogue.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -31,7 +31,7 @@ Keys Scene::section(std::string_view name) const {
   auto k = top.table(name);
   if (!k) {
     std::string needers;
-    for (const auto& [effect, entry] : effect_registry())
+    for (const auto& [effect, entry] : effect_catalogue())
       if (has_effect(effect) && std::count(entry.sections.begin(), entry.sections.end(), name))
         needers += (needers.empty() ? "" : ", ") + effect;
     throw InputError(file + ": missing section [" + std::string(name) + "], needed by effect '" + needers +
@@ -165,9 +165,9 @@ Scene parse_scene(std::shared_ptr<toml::table> root, const std::string& file) {
   {
     std::set<std::string> seen;
     for (const auto& e : s.effects) {
-      if (!effect_registry().count(e)) {
+      if (!effect_catalogue().count(e)) {
         std::string allowed;
-        for (const auto& [name, entry] : effect_registry()) allowed += (allowed.empty() ? "" : ", ") + name;
+        for (const auto& [name, entry] : effect_catalogue()) allowed += (allowed.empty() ? "" : ", ") + name;
         top.fail("effects", "unknown effect \"" + e + "\"; known effects: " + allowed);
       }
       if (!seen.insert(e).second) top.fail("effects", "effect \"" + e + "\" is listed twice");
@@ -258,11 +258,11 @@ Scene parse_scene(std::shared_ptr<toml::table> root, const std::string& file) {
   }
 
   // Sections that belong to effects: accepted only when their effect is named.
-  for (const auto& [effect, entry] : effect_registry())
+  for (const auto& [effect, entry] : effect_catalogue())
     for (const auto& sec : entry.sections) {
       if (s.has_effect(effect)) top.accept(sec);
       else if (top.has(sec) && std::none_of(s.effects.begin(), s.effects.end(), [&](const std::string& e) {
-                 const auto& secs = effect_registry().at(e).sections;
+                 const auto& secs = effect_catalogue().at(e).sections;
                  return std::count(secs.begin(), secs.end(), sec) > 0;
                }))
         top.fail(sec, "section [" + sec + "] belongs to effect '" + effect +

@@ -9,7 +9,7 @@
 // enter: the 2D momentum equation has no zz term.
 // Scene section [artificial_stress]: epsilon in [0, 1] (Gray et al. 2001: 0.3 for elastic solids;
 // Bui et al. 2008 used 0.5 for soil), n >= 1 (Monaghan 2000 found n ~ 4 for h = 1.5 dx; Bui 2008: 2.55).
-#include "run/effect.hpp"
+#include "state/effect.hpp"
 #include "scene/scene.hpp"
 
 #include <vector>

@@ -3,7 +3,7 @@
 //   C_ab = -Pi_ab I,  Pi_ab = (-alpha c mu_ab + beta mu_ab^2) / rho_ab  when v_ab . x_ab < 0, else 0,
 //   mu_ab = h v_ab . x_ab / (r_ab^2 + 0.01 h^2),  rho_ab = (rho_a + rho_b) / 2,
 // with c the elastic wave speed of the soil. Scene section [artificial_viscosity]: alpha, beta.
-#include "run/effect.hpp"
+#include "state/effect.hpp"
 #include "scene/scene.hpp"
 
 namespace sph {

@@ -115,47 +115,32 @@ void SoilContinuum::advance(State& st, double dt) {
 }
 
 // Eq. 2 without C_ab (the stabilisation effects add theirs):
-//   a_a += sum_b m_b (sigma_a / rho_a^2 + sigma_b / rho_b^2) . grad_a W_ab
-// With the corrected velocity gradient each stress meets its particle's corrected kernel gradient,
-//   a_a += sum_b m_b (sigma_a A_a^-T / rho_a^2 + sigma_b A_b^-T / rho_b^2) . grad_a W_ab,
-// the force that does the work the corrected strain rate stores (the power sum_a V_a sigma_a : L_a
-// of L = L_plain A^-1, rearranged by pairs), so the elastic energy is conserved as in the plain
-// scheme; pairwise antisymmetric, so linear momentum is conserved too. Wall images keep A = I.
+//   a_a += sum_b m_b (sigma_a A_a^-T / rho_a^2 + sigma_b A_b^-T / rho_b^2) . grad_a W_ab
+// with A^-1 = I for the plain velocity gradient, so one loop serves both. With the correction each
+// stress meets its particle's corrected kernel gradient: the force that does the work the corrected
+// strain rate stores (the power sum_a V_a sigma_a : L_a of L = L_plain A^-1, rearranged by pairs),
+// so the elastic energy is conserved as in the plain scheme; pairwise antisymmetric, so linear
+// momentum is conserved too. Wall images keep A = I. The plain path stores sigma / rho^2 itself
+// (no product with I), so its sums are those of the former separate plain loop, bit for bit.
 void SoilContinuum::forces(State& st) {
   auto& soil = st.soil;
   const KernelPairs& P = current_pairs(st);
-  if (corrected_) {
-    update_correction(st);
-    traction_rho2_.resize(st.ghost_offset() + st.ghosts.size());
-    const std::size_t ns = soil.size();
-    per_sph_point(st, [&](std::size_t k, double, double rho, const Stress& s) {
-      const Eigen::Matrix2d sigma = (Eigen::Matrix2d() << s.xx, s.xy, s.xy, s.yy).finished() / (rho * rho);
-      traction_rho2_[k] = k < ns ? Eigen::Matrix2d(sigma * correction_[k].transpose()) : sigma;
-    });
-#pragma omp parallel for schedule(static) if(soil.size() >= kMinParallel)
-    for (std::size_t a = 0; a < soil.size(); ++a) {
-      const Eigen::Matrix2d& ta = traction_rho2_[a];
-      Vec2 acc = Vec2::Zero();
-      for_each_sph_pair(st, P, a, [&](const SphNeighbour& nb, const Vec2& xab, double dwr, std::uint32_t b) {
-        acc.noalias() += nb.m * (ta + traction_rho2_[b]) * (dwr * xab);
-      });
-      soil.a[a] += acc;
-    }
-    return;
-  }
-  stress_rho2_.resize(st.ghost_offset() + st.ghosts.size());
+  if (corrected_) update_correction(st);
+  traction_rho2_.resize(st.ghost_offset() + st.ghosts.size());
+  const std::size_t ns = soil.size();
   per_sph_point(st, [&](std::size_t k, double, double rho, const Stress& s) {
     const double i = 1.0 / (rho * rho);
-    stress_rho2_[k] = {s.xx * i, s.yy * i, s.xy * i};
+    const Eigen::Matrix2d sigma = (Eigen::Matrix2d() << s.xx * i, s.xy * i, s.xy * i, s.yy * i).finished();
+    traction_rho2_[k] = corrected_ && k < ns ? Eigen::Matrix2d(sigma * correction_[k].transpose()) : sigma;
   });
-#pragma omp parallel for schedule(static) if(soil.size() >= kMinParallel)
-  for (std::size_t a = 0; a < soil.size(); ++a) {
-    const Eigen::Vector3d ta = stress_rho2_[a];
+#pragma omp parallel for schedule(static) if(ns >= kMinParallel)
+  for (std::size_t a = 0; a < ns; ++a) {
+    const Eigen::Matrix2d& ta = traction_rho2_[a];
     Vec2 acc = Vec2::Zero();
     for_each_sph_pair(st, P, a, [&](const SphNeighbour& nb, const Vec2& xab, double dwr, std::uint32_t b) {
+      const Eigen::Matrix2d t = ta + traction_rho2_[b];
       const Vec2 grad = dwr * xab;
-      const Eigen::Vector3d t = ta + stress_rho2_[b];  // (xx, yy, xy) of sigma_a / rho_a^2 + sigma_b / rho_b^2
-      acc += nb.m * Vec2(t.x() * grad.x() + t.z() * grad.y(), t.z() * grad.x() + t.y() * grad.y());
+      acc += nb.m * Vec2(t(0, 0) * grad.x() + t(0, 1) * grad.y(), t(1, 0) * grad.x() + t(1, 1) * grad.y());
     });
     soil.a[a] += acc;
   }

@@ -6,7 +6,7 @@
 // Density evolves by continuity, d rho/dt = -rho div v (summation density would under-estimate it
 // at the free surface, which is most of a collapsing slope). The velocity gradient is the plain SPH
 // sum, or with [kernel] velocity_gradient = "corrected" the kernel-gradient-corrected one.
-#include "run/effect.hpp"
+#include "state/effect.hpp"
 #include "scene/scene.hpp"
 #include "soil/linear_elastic.hpp"
 
@@ -44,9 +44,8 @@ class SoilContinuum : public Effect {
   void velocity_gradient(State& s);
   void update_correction(const State& s);
   std::vector<double> volume_;                 // m / rho per SPH point (State::points numbering)
-  std::vector<Eigen::Vector3d> stress_rho2_;   // (sigma_xx, sigma_yy, sigma_xy) / rho^2 per SPH point
   std::vector<Eigen::Matrix2d> correction_;    // A^-1 per soil particle (corrected gradient only)
-  std::vector<Eigen::Matrix2d> traction_rho2_; // sigma A^-T / rho^2 per SPH point (corrected gradient only)
+  std::vector<Eigen::Matrix2d> traction_rho2_; // sigma A^-T / rho^2 per SPH point (A^-1 = I: plain gradient, wall images)
   std::uint64_t correction_generation_ = 0;    // the KernelPairs::generation correction_ belongs to
   std::string name_;
   std::vector<std::unique_ptr<SoilLaw>> laws_;  // by scene material index (null: not soil)

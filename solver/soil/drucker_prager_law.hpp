@@ -3,7 +3,7 @@
 // Drucker-Prager law of soil/drucker_prager.hpp (eqs 5-9, 13; stress return of Bui et al. 2008) as
 // the per-material SoilLaw. Every soil material must carry friction_angle (its strength); the
 // equivalent deviatoric plastic strain accumulates in State::soil.plastic_strain.
-#include "run/effect.hpp"
+#include "state/effect.hpp"
 #include "scene/scene.hpp"
 #include "soil/drucker_prager.hpp"
 

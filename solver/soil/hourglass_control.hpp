@@ -24,7 +24,7 @@
 // SPHinXsys). It needs the kernel-gradient-corrected velocity gradient ([kernel] velocity_gradient =
 // "corrected"; the plain sum misreads a linear field near a free surface, which the penalty would
 // then fight) and the elastic soil (a penalty with the elastic G would stiffen plastic flow).
-#include "run/effect.hpp"
+#include "state/effect.hpp"
 #include "scene/scene.hpp"
 
 #include <vector>

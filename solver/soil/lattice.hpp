@@ -1,7 +1,7 @@
 #pragma once
 // Fills the scene's soil blocks with particles on a square lattice (cell-centred, spacing dx) and
 // sets mass, density and the initial stress (zero, or geostatic with K0).
-#include "run/state.hpp"
+#include "state/state.hpp"
 #include "scene/scene.hpp"
 
 namespace sph {

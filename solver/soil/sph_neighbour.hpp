@@ -2,7 +2,7 @@
 // Uniform access to the SPH neighbours of a soil particle at this step: soil particles and wall
 // images within the kernel support, from the step's kernel pairs (boundary particles of rigid
 // bodies are not SPH neighbours: soil feels them only by contact).
-#include "run/state.hpp"
+#include "state/state.hpp"
 
 #include <stdexcept>
 

@@ -87,7 +87,7 @@ TEST(ContactLaw, NormalDampingAndNoTension) {
     for (double vn : {-0.5, 0.0, 0.01}) {
       const ContactSide a = side(1e7, 0.25, 0.01, m1, {0.015 - delta, 0}, {vn, 0});
       const ContactSide b = side(2e7, 0.35, 0.02, m2, {0, 0}, {0, 0});
-      TangentialSpring shear;
+      Vec2 shear = Vec2::Zero();
       const ContactForce f = contact_force(pair_law(a, b), a, b, p, shear, 1e-5);
       const double cn = 2 * zeta * std::sqrt(meff * 1.5 * K * std::sqrt(delta));
       const double expect = std::max(0.0, K * std::pow(delta, 1.5) - cn * vn);
@@ -113,72 +113,48 @@ TEST(ContactLaw, TangentialSpringAndCoulombCap) {
   const double Fn = law.K * std::pow(delta, 1.5);
   {
     const double dt = 1e-5;  // k_s v dt = 0.1 mu Fn: sticks
-    TangentialSpring shear;
+    Vec2 shear = Vec2::Zero();
     const ContactForce f = contact_force(law, a, b, p, shear, dt);
     ASSERT_LT(ks * v * dt, mu * Fn);
     EXPECT_FALSE(f.sliding);
     EXPECT_NEAR(f.on_a.y(), -ks * v * dt, 1e-12 * Fn);
-    EXPECT_NEAR(shear.s.y(), v * dt, 1e-18);
+    EXPECT_NEAR(shear.y(), v * dt, 1e-18);
   }
   {
     const double dt = 1e-3;  // k_s v dt = 10 mu Fn: far past the cap
-    TangentialSpring shear;
+    Vec2 shear = Vec2::Zero();
     const ContactForce f = contact_force(law, a, b, p, shear, dt);
     ASSERT_GT(ks * v * dt, mu * Fn);
     EXPECT_TRUE(f.sliding);
     EXPECT_NEAR(f.on_a.y(), -mu * Fn, 1e-12 * Fn);
     EXPECT_NEAR(f.on_a.x(), Fn, 1e-12 * Fn);
-    EXPECT_NEAR(shear.s.y(), mu * Fn / ks, 1e-12 * mu * Fn / ks);
+    EXPECT_NEAR(shear.y(), mu * Fn / ks, 1e-12 * mu * Fn / ks);
   }
 }
 
-// Static and kinetic friction (mu_s 0.5, mu_k 0.3; the same pair, slip speed v = 0.2 m/s):
-// - stuck, trial force between mu_k F_n and mu_s F_n: held, not sliding;
-// - stuck, trial beyond mu_s F_n: breaks away, |F_s| = mu_k F_n;
-// - sliding at v >= stick_speed: the kinetic cap again, though the trial is below mu_s F_n;
-// - sliding but slower than stick_speed: held to mu_s again (sticks).
+// Static and kinetic friction (mu_s 0.5, mu_k 0.3, stick speed 1e-2 m/s): a pair slipping slower
+// than the stick speed is held up to mu_s F_n (a trial force between mu_k and mu_s F_n sticks, one
+// beyond mu_s F_n is capped there); one slipping faster is capped at mu_k F_n.
 TEST(ContactLaw, StaticAndKineticFriction) {
-  const double delta = 1e-4, v = 0.2, mu_s = 0.5, mu_k = 0.3;
-  const ContactSide a = side(1e7, 0.25, 0.01, 0.2, {0.015 - delta, 0}, {0, v});
-  const ContactSide b = side(2e7, 0.35, 0.02, 0.6, {0, 0}, {0, 0});
-  const PairLaw law = pair_law(a, b);
-  const double ks = law.shear_stiffness(delta), Fn = law.K * std::pow(delta, 1.5);
+  const double delta = 1e-4, mu_s = 0.5, mu_k = 0.3;
   ContactParameters p;
   p.friction = true;
   p.mu = mu_s;
   p.mu_kinetic = mu_k;
-  p.stick_speed = 1e-3;
-  const double dt_between = 0.4 * Fn / (ks * v);  // trial k_s v dt = 0.4 F_n: in (mu_k, mu_s) F_n
-  const double dt_beyond = 0.6 * Fn / (ks * v);   // 0.6 F_n > mu_s F_n
-  {
-    TangentialSpring shear;
-    const ContactForce f = contact_force(law, a, b, p, shear, dt_between);
-    EXPECT_FALSE(f.sliding);
-    EXPECT_FALSE(shear.sliding);
-    EXPECT_NEAR(f.on_a.y(), -0.4 * Fn, 1e-12 * Fn);
-  }
-  {
-    TangentialSpring shear;
-    const ContactForce f = contact_force(law, a, b, p, shear, dt_beyond);
-    EXPECT_TRUE(f.sliding);
-    EXPECT_TRUE(shear.sliding);
-    EXPECT_NEAR(f.on_a.y(), -mu_k * Fn, 1e-12 * Fn);
-  }
-  {
-    TangentialSpring shear{Vec2::Zero(), true};  // slid in the last step
-    const ContactForce f = contact_force(law, a, b, p, shear, dt_between);
-    EXPECT_TRUE(f.sliding);
-    EXPECT_NEAR(f.on_a.y(), -mu_k * Fn, 1e-12 * Fn);
-  }
-  {
-    ContactSide slow = a;
-    slow.v = {0, 0.5 * p.stick_speed};
-    TangentialSpring shear{Vec2::Zero(), true};
-    const double dt = 0.4 * Fn / (ks * slow.v.y());
-    const ContactForce f = contact_force(law, slow, b, p, shear, dt);
-    EXPECT_FALSE(f.sliding);
-    EXPECT_FALSE(shear.sliding);
-    EXPECT_NEAR(f.on_a.y(), -0.4 * Fn, 1e-12 * Fn);
+  p.stick_speed = 1e-2;
+  for (const double v : {0.5 * p.stick_speed, 2 * p.stick_speed}) {
+    const ContactSide a = side(1e7, 0.25, 0.01, 0.2, {0.015 - delta, 0}, {0, v});
+    const ContactSide b = side(2e7, 0.35, 0.02, 0.6, {0, 0}, {0, 0});
+    const PairLaw law = pair_law(a, b);
+    const double ks = law.shear_stiffness(delta), Fn = law.K * std::pow(delta, 1.5);
+    const bool slow = v < p.stick_speed;
+    for (const double trial : {0.4, 0.6}) {  // k_s v dt in units of F_n: between mu_k and mu_s, beyond mu_s
+      Vec2 shear = Vec2::Zero();
+      const ContactForce f = contact_force(law, a, b, p, shear, trial * Fn / (ks * v));
+      const double expected = slow ? std::min(trial, mu_s) : mu_k;
+      EXPECT_NEAR(f.on_a.y(), -expected * Fn, 1e-12 * Fn) << "v " << v << ", trial " << trial;
+      EXPECT_EQ(f.sliding, !(slow && trial < mu_s)) << "v " << v << ", trial " << trial;
+    }
   }
 }
 
@@ -191,10 +167,10 @@ TEST(ContactLaw, ShearHistoryRotatesWithTheNormal) {
   ContactParameters p;
   p.friction = true;
   p.mu = 10;  // no sliding
-  TangentialSpring shear{Vec2(0, 2e-7)};  // tangent to the old normal (1, 0)
+  Vec2 shear(0, 2e-7);  // tangent to the old normal (1, 0)
   contact_force(pair_law(a, b), a, b, p, shear, 1e-6);
-  EXPECT_NEAR(shear.s.norm(), 2e-7, 1e-20);
-  EXPECT_NEAR(shear.s.dot(n), 0.0, 1e-20);
+  EXPECT_NEAR(shear.norm(), 2e-7, 1e-20);
+  EXPECT_NEAR(shear.dot(n), 0.0, 1e-20);
 }
 
 TEST(ContactLaw, BadInput) {

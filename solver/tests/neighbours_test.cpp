@@ -1,7 +1,7 @@
 #include "core/error.hpp"
 #include "neighbours/cell_list.hpp"
 #include "neighbours/verlet_skin.hpp"
-#include "run/state.hpp"
+#include "state/state.hpp"
 
 #include <gtest/gtest.h>
 

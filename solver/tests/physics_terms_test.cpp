@@ -92,14 +92,14 @@ TEST(PhysicsTerms, TangentialDashpotWhileSticking) {
   p.mu = 10.0;  // far from the cap: sticking
   const Vec2 n(0.0, 1.0);
   const double delta = 1e-4, vs = 0.02, dt = 1e-5;
-  TangentialSpring shear;
+  Vec2 shear = Vec2::Zero();
   const ContactForce f = contact_force_along(law, n, delta, Vec2(vs, 0.0), p, shear, dt, law.m_eff);
   ASSERT_TRUE(f.active);
   EXPECT_FALSE(f.sliding);
   const double ks = 4 * law.G_eq * std::sqrt(delta / law.h_eq);
   const double cs = 2 * 0.7 * std::sqrt(law.m_eff * ks);
   const double expected = -ks * vs * dt - cs * vs;
-  EXPECT_NEAR(shear.s.x(), vs * dt, 1e-18);
+  EXPECT_NEAR(shear.x(), vs * dt, 1e-18);
   EXPECT_NEAR(f.on_a.x(), expected, 1e-12 * std::abs(expected));
   EXPECT_LT(std::abs(f.on_a.x()), p.mu * f.normal);  // indeed below the cap
   EXPECT_GT(std::abs(cs * vs), std::abs(ks * vs * dt));  // the dashpot dominates in one step: it is tested

@@ -1,7 +1,7 @@
 // Rigid bodies (eqs 14-18): mass properties from geometry, boundary particles, free rotation,
 // bad input.
 #include "core/error.hpp"
-#include "rigid/geometry.hpp"
+#include "body/geometry.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
 
@@ -57,7 +57,7 @@ TEST(RigidBody, PolygonMassProperties) {
 
 // 0.4 x 0.1 at spacing 0.01: 40 + 10 + 40 + 10 = 100 particles, consecutive ones 0.01 apart
 // (to round-off), corners included, every one on the outline.
-// Particles sit on the outline inset by half the spacing (rigid/geometry.hpp): for a 0.4 x 0.1
+// Particles sit on the outline inset by half the spacing (body/geometry.hpp): for a 0.4 x 0.1
 // rectangle at spacing 0.01 that is the 0.39 x 0.09 rectangle, 39 + 9 + 39 + 9 = 96 equal parts.
 TEST(RigidBody, BoundaryParticlesEquiSpacedOnInsetOutline) {
   Simulation sim(parse_scene(scene_text("[[bodies]]\nmaterial = \"alu\"\nboundary_spacing = 0.01\n"

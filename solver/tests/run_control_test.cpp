@@ -4,6 +4,7 @@
 // effects table of data/scenes/README.md lists every effect the solver knows.
 #include "input_error.hpp"
 #include "run/effect_registry.hpp"
+#include "scene/effect_catalogue.hpp"
 
 #include <gtest/gtest.h>
 
@@ -239,7 +240,7 @@ TEST(RunControl, NonFiniteStressStopsTheRunWithTheNonFiniteGuard) {
   }
 }
 
-// Every effect of the registry (what `sph effects` lists) has a row in the effects table.
+// Every effect of the catalogue (what `sph effects` lists) has a row in the effects table.
 TEST(RunControl, EveryEffectIsDocumented) {
   std::ifstream in(std::string(SPH_SOURCE_DIR) + "/data/scenes/README.md");
   ASSERT_TRUE(in.good());
@@ -249,8 +250,16 @@ TEST(RunControl, EveryEffectIsDocumented) {
   const auto a = doc.find("## Effects"), b = doc.find("\n## ", a + 1);
   ASSERT_NE(a, std::string::npos);
   const std::string table = doc.substr(a, b - a);
-  for (const auto& [name, entry] : effect_registry())
+  for (const auto& [name, entry] : effect_catalogue())
     EXPECT_NE(table.find("| `" + name + "` |"), std::string::npos) << name << " is not in the effects table of data/scenes/README.md";
+}
+
+// The scene reader's catalogue and the factory name the same effects: none readable but unbuildable.
+TEST(RunControl, EveryCataloguedEffectHasAConstructor) {
+  std::vector<std::string> catalogued, built;
+  for (const auto& [name, info] : effect_catalogue()) catalogued.push_back(name);
+  for (const auto& [name, make] : effect_makers()) built.push_back(name);
+  EXPECT_EQ(catalogued, built);
 }
 
 }  // namespace

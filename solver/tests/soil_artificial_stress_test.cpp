@@ -3,7 +3,7 @@
 #include "soil/artificial_stress.hpp"
 
 #include "core/error.hpp"
-#include "run/state.hpp"
+#include "state/state.hpp"
 #include "scene/scene.hpp"
 
 #include <gtest/gtest.h>

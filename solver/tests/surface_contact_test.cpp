@@ -3,7 +3,7 @@
 #include "contact/contact_law.hpp"
 #include "core/error.hpp"
 #include "input_error.hpp"
-#include "rigid/geometry.hpp"
+#include "body/geometry.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
 
@@ -82,7 +82,7 @@ TEST(SurfaceLaw, ParticleOnAFlatIsHertzWithTheParticlesSpacing) {
   EXPECT_DOUBLE_EQ(law.h_eq, 0.005);
   const double Es = 1e8 / (2 * (1 - 0.09));
   EXPECT_NEAR(law.K, Es / (3 * std::sqrt(0.005)), 1e-9 * law.K);
-  TangentialSpring shear;
+  Vec2 shear = Vec2::Zero();
   const ContactForce f = contact_force_along(law, {0, 1}, 1e-6, Vec2::Zero(), {}, shear, 1e-6, law.m_eff);
   EXPECT_NEAR(f.on_a.y(), law.K * std::pow(1e-6, 1.5), 1e-12 * law.K * 1e-9);
 }

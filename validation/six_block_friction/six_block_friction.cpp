@@ -75,6 +75,6 @@ int main(int argc, char** argv) {
                   "experiment; green: 5 stand, 6 collapse to 68 cm within 5 %)"},
         {"columns", {"mu_k / mu_s", "5 courses", "6 courses", "7 courses"}},
         {"rows", rows}}});
-  res.extra()["parameters"] = {{"level", level}, {"scene", scene}, {"kinetic_ratios", ratios}, {"stick_speed_m_s", 1e-3}};
+  res.extra()["parameters"] = {{"level", level}, {"scene", scene}, {"kinetic_ratios", ratios}, {"stick_speed_m_s", 1e-2}};
   return res.write();
 }

@@ -10,5 +10,10 @@ set(stack_deviations "stands, set-back 0.90, E 69 GPa [particles]" "stands, set-
                      "max block displacement at rest, set-back 0.90, E 69 GPa [surface]")
 vv_add_case(block_stack COMMAND case_block_stack KIND verification TIER quick TIMEOUT 1200
             KNOWN_DEVIATIONS ${stack_deviations})
+# Full tier: set-backs 0.25 and 0.75 too; at 0.75 the particle model falls and the surface model
+# still rings (README).
 vv_add_case(block_stack_full COMMAND case_block_stack KIND verification TIER full TIMEOUT 7200
-            KNOWN_DEVIATIONS ${stack_deviations})
+            KNOWN_DEVIATIONS ${stack_deviations} "stands, set-back 0.75, E 69 GPa [particles]"
+                             "stands, set-back 0.75, E 6.9 GPa [particles]"
+                             "max block displacement at rest, set-back 0.75, E 69 GPa [surface]"
+                             "max block displacement at rest, set-back 0.75, E 6.9 GPa [surface]")

@@ -4,7 +4,7 @@
 // +x): a base inclined by that angle, the slope running along +x; with Monaghan's artificial
 // viscosity (alpha = beta = 0.5) unless `viscosity` is false. Used by the soil-on-wall friction case
 // and the fixed-base unit tests.
-#include "run/state.hpp"
+#include "state/state.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -287,10 +287,15 @@ int main(int argc, char** argv) {
       c.model = "surface";
       c.mu_k = mu_k;
       const Run r = run(c);
-      const double x_an = 0.5 * g * (std::sin(th) - mu_k * std::cos(th)) * T * T;
+      // The law's own closed form: static (mu_s) until the slip speed reaches the stick window
+      // w = 1 cm/s, at t1 = w / a_s, kinetic after. Without the window, g (sin - mu_k cos) T^2/2.
+      const double a_s = g * (std::sin(th) - mu * std::cos(th)), a_k = g * (std::sin(th) - mu_k * std::cos(th));
+      const double w = 1e-2, t1 = w / a_s;
+      const double x_an = 0.5 * a_s * t1 * t1 + w * (T - t1) + 0.5 * a_k * (T - t1) * (T - t1);
       const double err = std::abs(at(r, T) - x_an) / x_an;
       worst = std::max(worst, err);
-      std::printf("  kinetic: theta %.0f: x(%.1f s) %.6e, g (sin - mu_k cos) T^2/2 = %.6e, err %.3e\n", th_deg, T, at(r, T), x_an, err);
+      std::printf("  kinetic: theta %.0f: x(%.1f s) %.6e, closed form %.6e (without the window %.6e), err %.3e\n", th_deg,
+                  T, at(r, T), x_an, 0.5 * a_k * T * T, err);
     }
     const double v0 = 0.5, d_ref = v0 * v0 / (2 * mu_k * g);
     Setup c{0.0, s_b, s_main, v0, 0.3};
@@ -302,7 +307,7 @@ int main(int argc, char** argv) {
     res.add({"kinetic: max creep over 1 s, mu_k < tan(theta) < mu_s - 0.05 [surface]", creep, 0.0, 1e-6, "m", src_k, Check::at_most});
     res.add({"kinetic: max distance rel. error, tan(theta) - mu_s >= 0.1 [surface]", worst, 0.0, 0.02, "-", src_k, Check::at_most});
     res.add({"kinetic: stopping distance rel. error [surface]", stop_err, 0.0, 0.02, "-", "v0^2/(2 mu_k g) (derived)", Check::at_most});
-    res.extra()["parameters_kinetic"] = {{"mu_static", mu}, {"mu_kinetic", mu_k}, {"stick_speed_m_s", 1e-3}};
+    res.extra()["parameters_kinetic"] = {{"mu_static", mu}, {"mu_kinetic", mu_k}, {"stick_speed_m_s", 1e-2}};
   }
   // The contact model review: a row per model (the report's "Contact model review" section).
   {

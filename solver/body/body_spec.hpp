@@ -3,7 +3,7 @@
 // free. Read by the rigid_bodies effect (to build the bodies) and by the contact effects (to know
 // which pairs of materials can touch before anything runs).
 #include "core/particles.hpp"
-#include "rigid/prescribed_motion.hpp"
+#include "body/prescribed_motion.hpp"
 #include "scene/scene.hpp"
 
 #include <string>
@@ -24,7 +24,7 @@ struct BodySpec {
   double release_time = -1;   // s; >= 0: held fixed until then
   Vec2 velocity = Vec2::Zero();
   double angular_velocity = 0;
-  // A body whose motion is set (rigid/prescribed_motion.hpp); infinite mass in contacts.
+  // A body whose motion is set (body/prescribed_motion.hpp); infinite mass in contacts.
   bool prescribed = false;
   PrescribedMotion motion;
   bool block() const { return !wall; }

@@ -1,4 +1,4 @@
-#include "io/bodies_csv.hpp"
+#include "output/bodies_csv.hpp"
 
 #include "core/error.hpp"
 

@@ -2,7 +2,7 @@
 // bodies.csv of a run directory: every output time, each rigid body's centre, angle, velocity and
 // angular velocity in double precision (17 significant digits, so a reader recovers the doubles),
 // readable without VTK. A resumed run appends to the file it left.
-#include "run/state.hpp"
+#include "state/state.hpp"
 
 #include <fstream>
 #include <string>

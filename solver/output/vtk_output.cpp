@@ -1,4 +1,4 @@
-#include "io/vtk_output.hpp"
+#include "output/vtk_output.hpp"
 
 #include "io/atomic_file.hpp"
 

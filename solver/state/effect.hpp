@@ -4,7 +4,7 @@
 //   kick(dt/2) -> after_kick -> advance(dt) -> drift(dt) -> [bodies sub-cycled: body_forces and the
 //   forces of fast effects] -> prepare -> [neighbour search] -> forces -> kick(dt/2)
 // and times each effect separately, so a run reports what every effect cost.
-#include "run/state.hpp"
+#include "state/state.hpp"
 
 #include <iosfwd>
 #include <limits>

@@ -1,7 +1,7 @@
 #pragma once
 // ParaView output: one .vtp per frame for the soil and one for the rigid blocks (separate
 // datasets), each series listed with its times in a .pvd collection rewritten atomically per frame.
-#include "run/state.hpp"
+#include "state/state.hpp"
 #include "scene/scene.hpp"
 
 #include <string>

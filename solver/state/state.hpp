@@ -5,7 +5,7 @@
 #include "kernel/cubic_spline.hpp"
 #include "neighbours/cell_list.hpp"
 #include "neighbours/kernel_pairs.hpp"
-#include "rigid/rigid_body.hpp"
+#include "body/rigid_body.hpp"
 
 #include <limits>
 #include <optional>

@@ -1,5 +1,5 @@
 #include "core/parallel.hpp"
-#include "run/state.hpp"
+#include "state/state.hpp"
 
 #include <algorithm>
 #include <cmath>

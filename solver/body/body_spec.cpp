@@ -1,8 +1,8 @@
-#include "rigid/body_spec.hpp"
+#include "body/body_spec.hpp"
 
 #include "core/count_limits.hpp"
 #include "core/error.hpp"
-#include "rigid/geometry.hpp"
+#include "body/geometry.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // Rigid blocks (paper sect. 2.2) and the boundary particles that carry their contacts.
 // Bodies exist only in scenes that name the rigid_bodies effect.
 #include "core/particles.hpp"
-#include "rigid/prescribed_motion.hpp"
+#include "body/prescribed_motion.hpp"
 
 #include <limits>
 #include <string>
@@ -22,7 +22,7 @@ struct RigidBody {
   double torque_fast = 0;
   bool fixed = false;            // walls and held bodies do not move
   double release_time = std::numeric_limits<double>::infinity();  // a held body moves from this time on
-  // Prescribed motion (rigid/prescribed_motion.hpp): contact forces still add to force and torque
+  // Prescribed motion (body/prescribed_motion.hpp): contact forces still add to force and torque
   // (the thrust on the wall is read from there) but never move it, so contacts treat it as
   // infinitely heavy, like a wall.
   bool prescribed = false;

@@ -1,4 +1,4 @@
-#include "rigid/geometry.hpp"
+#include "body/geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
