@@ -1,7 +1,7 @@
 // Collapse of a column of aluminium rods (Bui, Fukagawa, Sako & Ohno 2008, sect. 4; README.md here):
 // 0.2 m long, 0.1 m high against a wall, released on a horizontal base. Each level runs the scene to
 // rest and compares the final deposit with the digitised experiment (data/bar_collapse/): toe,
-// height at the wall, free surface, failure line. --full runs 4, 2 and 1 mm and the three-grid GCI.
+// height at the wall, free surface, failure line. --tier full runs 4, 2 and 1 mm and the three-grid GCI.
 #include "analysis/deposit.hpp"
 #include "analysis/gci.hpp"
 #include "analysis/order_fit.hpp"

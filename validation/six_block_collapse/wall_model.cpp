@@ -80,6 +80,7 @@ std::shared_ptr<toml::table> scene_table(const std::string& path, const Inputs& 
     if (in.kinetic_ratio != 1.0) q.insert_or_assign("mu_kinetic", in.kinetic_ratio * mu);
     ++set;
   }
+  if (!std::isnan(in.stick_speed)) (*t)["friction"].as_table()->insert_or_assign("stick_speed", in.stick_speed);
   if (set != 3)
     throw sph::InputError(path + ": [friction] pairs must hold block-block, block-base and block-" + soil_name +
                           " (the wall case varies them); found " + std::to_string(set) + " of the three");

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct Inputs {
   // mu_kinetic / mu of the three block coefficients (static and kinetic friction,
   // data/scenes/README.md [friction]); 1: one coefficient, the paper's model.
   double kinetic_ratio = 1.0;
+  double stick_speed = NAN;  // m/s, [friction] stick_speed; NaN: the scene's (default 0.01)
 };
 
 struct Options {

@@ -24,6 +24,9 @@ int main(int argc, char** argv) {
                   "Block No. 1 at 68 cm within 5 %).");
   const std::string scene = std::string(SPH_DATA_DIR) + (level == "coarse" ? "/scenes/six_block_collapse_coarse.toml"
                                                                            : "/scenes/six_block_collapse.toml");
+  // --stick-speed W: Karnopp's window (m/s) for every run; the scenes' default 0.01 when not given.
+  const std::vector<double> window = res.option_values(argc, argv, "--stick-speed", Range::positive());
+  const double stick_speed = window.empty() ? 1e-2 : window.back();
   constexpr double kRunout = 0.68;  // m, the experiment's Block No. 1 (paper sect. 4)
   const std::vector<double> ratios = {1.0, 0.9, 0.8, 0.7};
   const std::vector<int> courses = {5, 6, 7};
@@ -34,6 +37,7 @@ int main(int argc, char** argv) {
   for (const double r : ratios) {
     wall::Inputs in;
     in.kinetic_ratio = r;
+    in.stick_speed = stick_speed;
     std::vector<std::string> cells = {format_number(r, "%.1f")};
     bool stands5 = false, falls6 = false;
     double runout6 = NAN;
@@ -71,10 +75,11 @@ int main(int argc, char** argv) {
   res.add({"kinetic ratios reproducing both observations", static_cast<double>(reproducing), NAN, 0, "-",
            "experiment, paper sect. 3-4", Check::info});
   res.extra()["review"] = nlohmann::json::array(
-      {{{"title", "Static and kinetic block friction (" + level + " level): stand or collapse, Block No. 1 (68 cm in the "
+      {{{"title", "Static and kinetic block friction (" + level + " level, stick speed " +
+                  format_number(stick_speed, "%g m/s") + "): stand or collapse, Block No. 1 (68 cm in the "
                   "experiment; green: 5 stand, 6 collapse to 68 cm within 5 %)"},
         {"columns", {"mu_k / mu_s", "5 courses", "6 courses", "7 courses"}},
         {"rows", rows}}});
-  res.extra()["parameters"] = {{"level", level}, {"scene", scene}, {"kinetic_ratios", ratios}, {"stick_speed_m_s", 1e-2}};
+  res.extra()["parameters"] = {{"level", level}, {"scene", scene}, {"kinetic_ratios", ratios}, {"stick_speed_m_s", stick_speed}};
   return res.write();
 }
