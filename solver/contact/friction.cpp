@@ -27,9 +27,7 @@ FrictionTable::FrictionTable(const Scene& scene) {
     if (!mu_.emplace(key, std::pair{mu, mu_k}).second)
       p.fail("mu", "a coefficient for this pair of materials is already given");
   }
-  // 1 cm/s: above the elastic slip of a contact taking its load (a few mm/s), below the slides the
-  // suite measures (0.1-2 m/s); data/scenes/README.md [friction].
-  stick_speed_ = k.number("stick_speed", "m/s", Range::positive(), 1e-2);
+  stick_speed_ = k.number("stick_speed", "m/s", Range::positive(), kDefaultStickSpeed);
   k.finish();
 }
 

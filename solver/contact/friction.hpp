@@ -14,6 +14,10 @@
 
 namespace sph {
 
+// [friction] stick_speed when not given: above the elastic slip of a contact taking its load (a few
+// mm/s), below the slides the suite measures (0.1-2 m/s); data/scenes/README.md [friction].
+inline constexpr double kDefaultStickSpeed = 1e-2;  // m/s
+
 class FrictionTable {
  public:
   explicit FrictionTable(const Scene& scene);  // reads and checks [friction]

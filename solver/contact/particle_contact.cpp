@@ -17,7 +17,7 @@ ParticleContact::ParticleContact(const Scene& scene, Kind kind) : setup_(scene, 
 // boundary indices alone.
 void ParticleContact::soil_removed(State& s, const std::vector<std::size_t>& new_index, std::size_t old_count) {
   if (setup_.kind != Kind::soil_block) return;
-  std::unordered_map<std::uint64_t, Vec2> next;
+  Springs next;
   for (const auto& [k, v] : shear_) {
     const auto a = static_cast<std::size_t>(k >> 32), b = static_cast<std::size_t>(k & 0xffffffffu);
     if (a >= old_count || b < old_count || new_index[a] == kRemoved) continue;
@@ -88,7 +88,7 @@ void ParticleContact::soil_forces(State& s) {
   RigidBodies& rigid = s.rigid;
   const BoundaryParticles& P = rigid.particles;
   const std::size_t ns = s.boundary_offset();
-  std::unordered_map<std::uint64_t, Vec2> next;
+  Springs next;
   next.reserve(shear_.size());
   for (std::size_t i = 0; i < P.size(); ++i) {
     const auto bi = static_cast<std::size_t>(P.body[i]);

@@ -57,7 +57,7 @@ class ParticleContact : public Effect {
 
   ContactSetup setup_;
   std::vector<std::pair<ContactSide, ContactSide>> classes_;  // one per kind of pair that can occur
-  std::unordered_map<std::uint64_t, Vec2> shear_;             // eq. 25 per pair (soil pairs; saved state)
+  Springs shear_;             // eq. 25 per pair (soil pairs; saved state)
   struct Candidate {
     std::uint32_t a, b;  // boundary particle indices: a the other body's, b the block's
     Vec2 shear;          // eq. 25

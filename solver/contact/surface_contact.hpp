@@ -77,7 +77,7 @@ class SurfaceContact : public Effect {
   std::vector<Touch> touches_;
   BodyDashpots dashpots_;
   std::vector<std::pair<double, double>> rotation_;  // cos, sin of each body's angle
-  std::unordered_map<std::uint64_t, Vec2> shear_;  // springs between a rebuild and the next / a restore
+  Springs shear_;  // springs between a rebuild and the next / a restore
   std::uint64_t generation_ = 0;
   bool built_ = false;
   double energy_ = 0, max_overlap_ = 0;

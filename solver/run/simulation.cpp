@@ -4,7 +4,6 @@
 #include "core/count_limits.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
-#include "io/binary.hpp"
 #include "output/bodies_csv.hpp"
 #include "output/vtk_output.hpp"
 #include "rigid/rigid_bodies.hpp"
@@ -18,8 +17,6 @@
 #include <atomic>
 #include <cmath>
 #include <csignal>
-#include <fstream>
-#include <functional>
 #include <filesystem>
 #include <limits>
 #include <sstream>

@@ -4,6 +4,7 @@
 // the experiment's two observations (5 courses stood, 6 collapsed; Block No. 1 at 68 cm).
 #include "wall_model.hpp"
 
+#include "contact/friction.hpp"
 #include "io/results.hpp"
 
 #include <cmath>
@@ -24,9 +25,9 @@ int main(int argc, char** argv) {
                   "Block No. 1 at 68 cm within 5 %).");
   const std::string scene = std::string(SPH_DATA_DIR) + (level == "coarse" ? "/scenes/six_block_collapse_coarse.toml"
                                                                            : "/scenes/six_block_collapse.toml");
-  // --stick-speed W: Karnopp's window (m/s) for every run; the scenes' default 0.01 when not given.
+  // --stick-speed W: Karnopp's window (m/s) for every run; the scenes' default when not given.
   const std::vector<double> window = res.option_values(argc, argv, "--stick-speed", Range::positive());
-  const double stick_speed = window.empty() ? 1e-2 : window.back();
+  const double stick_speed = window.empty() ? kDefaultStickSpeed : window.back();
   constexpr double kRunout = 0.68;  // m, the experiment's Block No. 1 (paper sect. 4)
   const std::vector<double> ratios = {1.0, 0.9, 0.8, 0.7};
   const std::vector<int> courses = {5, 6, 7};

@@ -3,6 +3,7 @@
 // friction). The plane stays horizontal and gravity is rotated by theta, so the slope direction is
 // +x and the travelled distance is the com's x displacement.
 #include "analysis/order_fit.hpp"
+#include "contact/friction.hpp"
 #include "io/results.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
@@ -287,10 +288,10 @@ int main(int argc, char** argv) {
       c.model = "surface";
       c.mu_k = mu_k;
       const Run r = run(c);
-      // The law's own closed form: static (mu_s) until the slip speed reaches the stick window
-      // w = 1 cm/s, at t1 = w / a_s, kinetic after. Without the window, g (sin - mu_k cos) T^2/2.
+      // The law's own closed form: static (mu_s) until the slip speed reaches the stick window w
+      // (the scenes' default), at t1 = w / a_s, kinetic after. Without the window, g (sin - mu_k cos) T^2/2.
       const double a_s = g * (std::sin(th) - mu * std::cos(th)), a_k = g * (std::sin(th) - mu_k * std::cos(th));
-      const double w = 1e-2, t1 = w / a_s;
+      const double w = kDefaultStickSpeed, t1 = w / a_s;
       const double x_an = 0.5 * a_s * t1 * t1 + w * (T - t1) + 0.5 * a_k * (T - t1) * (T - t1);
       const double err = std::abs(at(r, T) - x_an) / x_an;
       worst = std::max(worst, err);
@@ -307,7 +308,7 @@ int main(int argc, char** argv) {
     res.add({"kinetic: max creep over 1 s, mu_k < tan(theta) < mu_s - 0.05 [surface]", creep, 0.0, 1e-6, "m", src_k, Check::at_most});
     res.add({"kinetic: max distance rel. error, tan(theta) - mu_s >= 0.1 [surface]", worst, 0.0, 0.02, "-", src_k, Check::at_most});
     res.add({"kinetic: stopping distance rel. error [surface]", stop_err, 0.0, 0.02, "-", "v0^2/(2 mu_k g) (derived)", Check::at_most});
-    res.extra()["parameters_kinetic"] = {{"mu_static", mu}, {"mu_kinetic", mu_k}, {"stick_speed_m_s", 1e-2}};
+    res.extra()["parameters_kinetic"] = {{"mu_static", mu}, {"mu_kinetic", mu_k}, {"stick_speed_m_s", kDefaultStickSpeed}};
   }
   // The contact model review: a row per model (the report's "Contact model review" section).
   {
