@@ -43,10 +43,17 @@ foreach(model surface particles)
 endforeach()
 
 # The sample program's command line: --help gives the usage, a --sample that is not a point of
-# the design an error naming the allowed range, both without running a wall.
+# the design (of the default size, or of --points N) and a --points that is not a size errors naming
+# the allowed range, all without running a wall.
 add_test(NAME cli.six_block_sample_usage COMMAND sh -c "$<TARGET_FILE:case_six_block_sample> --help | grep -q 'usage:' && \
   { $<TARGET_FILE:case_six_block_sample> --case x --results . --sample x 2> err_sample.txt; rc=$?; cat err_sample.txt; test $rc -eq 2; } && \
-  grep -qF -- '--sample' err_sample.txt && grep -qF 'an integer in [0, ${kSamples})' err_sample.txt")
+  grep -qF -- '--sample' err_sample.txt && grep -qF 'an integer in [0, ${kSamples})' err_sample.txt && \
+  { $<TARGET_FILE:case_six_block_sample> --case x --results . --points 5 --sample 7 2> err_points.txt; rc=$?; cat err_points.txt; test $rc -eq 2; } && \
+  grep -qF 'an integer in [0, 5)' err_points.txt && \
+  { $<TARGET_FILE:case_six_block_sample> --case x --results . --points 0 --sample 0 2> err_points0.txt; rc=$?; cat err_points0.txt; test $rc -eq 2; } && \
+  grep -qF -- \"--points '0': an integer in [1, 10000]\" err_points0.txt && \
+  { $<TARGET_FILE:case_six_block_uncertainty> --case x --results . --points 2.5 2> err_gather.txt; rc=$?; cat err_gather.txt; test $rc -eq 2; } && \
+  grep -qF -- \"--points '2.5'\" err_gather.txt")
 set_tests_properties(cli.six_block_sample_usage PROPERTIES LABELS "unit;quick")
 
 # The design's defining property (each of the N strata of every input holds one point), quick.

@@ -16,7 +16,10 @@ struct Range {
 
 constexpr std::size_t kInputs = 6;
 constexpr unsigned long kSeed = 20240605;  // fixed: the design is part of the case definition
-constexpr int kSamples = SIX_BLOCK_SAMPLES;  // CMakeLists.txt: 10 > kInputs + 1, so the regression keeps 3 dof
+// The default sample size (CMakeLists.txt: 10 > kInputs + 1, so the regression keeps 3 dof); the
+// sample and gather programs take another with --points N, the same N for every point and the gather.
+constexpr int kSamples = SIX_BLOCK_SAMPLES;
+constexpr int kMaxSamples = 10000;  // a bound for --points, far above any affordable study
 
 // In the order of as_vector / with_values: mu block-block, mu block-base, mu block-soil,
 // friction angle (deg), unit weight (N/m^3), Young's modulus (Pa).

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -58,3 +59,21 @@ TEST(LatinHypercube, InputsAreShuffledIndependently) {
 }
 
 }  // namespace
+
+// The default design (N = wall::kSamples = 10, the fixed seed) is the one the accepted baseline was
+// run with; making N a run-time option (--points) must not move it. Its first and last points, as
+// computed when --points was added.
+TEST(LatinHypercube, DefaultDesignIsUnchanged) {
+  ASSERT_EQ(wall::kSamples, 10);
+  const auto design = wall::latin_hypercube(wall::kSamples, wall::kSeed);
+  const std::array<double, wall::kInputs> first{0.60932627564063291, 0.628326524803415,   0.5268723294977099,
+                                                20.494881792878733,  23329.783614096232,  1959467.9232919589};
+  const std::array<double, wall::kInputs> last{0.66906352758640431, 0.60300520607037478, 0.5495619101845659,
+                                               20.189424754469655,  22784.894310845993,  1251965.1042995974};
+  for (std::size_t k = 0; k < wall::kInputs; ++k) {
+    EXPECT_NEAR(design.front()[k], first[k], 1e-12 * std::abs(first[k])) << wall::ranges()[k].name;
+    EXPECT_NEAR(design.back()[k], last[k], 1e-12 * std::abs(last[k])) << wall::ranges()[k].name;
+  }
+  // Another N is another design, not a prefix of this one: the strata differ.
+  EXPECT_NE(wall::latin_hypercube(20, wall::kSeed).front()[0], design.front()[0]);
+}

@@ -14,6 +14,7 @@
 #include <gsl/gsl_multifit.h>
 #include <gsl/gsl_statistics_double.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -57,18 +58,26 @@ int main(int argc, char** argv) {
   CaseResults res(argc, argv, "validation",
                   "Propagate the stated input ranges of the six-block wall through the coarse model by a Latin "
                   "hypercube and compare the run-out with the experiment by ASME V&V 20: |E| against u_val.");
+  // --points N: the sample's size, the N each point was run with (default wall::kSamples).
+  const std::vector<double> points_opt =
+      res.option_values(argc, argv, "--points", {1.0, static_cast<double>(wall::kMaxSamples), false, false}, true);
+  if (points_opt.size() > 1) {
+    std::fprintf(stderr, "six_block_uncertainty: give --points at most once, an integer in [1, %d]\n", wall::kMaxSamples);
+    return 2;
+  }
+  const int points = points_opt.empty() ? wall::kSamples : static_cast<int>(points_opt.front());
   const std::string src = "ASME V&V 20-2009 (README)";
   // The design itself: a Latin hypercube has exactly one point in each of the n strata of every input.
   {
-    const auto design = wall::latin_hypercube(wall::kSamples, wall::kSeed);
+    const auto design = wall::latin_hypercube(points, wall::kSeed);
     int bad = 0;
     for (std::size_t k = 0; k < wall::kInputs; ++k) {
-      std::vector<int> hits(static_cast<std::size_t>(wall::kSamples), 0);
+      std::vector<int> hits(static_cast<std::size_t>(points), 0);
       const wall::Range& r = wall::ranges()[k];
       for (const auto& pt : design) {
         const double u = (pt[k] - r.low) / (r.high - r.low);
         if (u < 0 || u >= 1) { ++bad; continue; }
-        ++hits[static_cast<std::size_t>(u * wall::kSamples)];
+        ++hits[static_cast<std::size_t>(u * points)];
       }
       for (int h : hits) bad += h != 1;
     }
@@ -77,18 +86,24 @@ int main(int argc, char** argv) {
   std::vector<std::array<double, wall::kInputs>> x;
   std::vector<double> y;
   double sample_wall = 0;
-  int missing = 0, failed = 0;
+  int missing = 0, failed = 0, other_design = 0;
   std::vector<int> creeping;
+  double shortened = 0;  // s by which some point's window was cut (--end): a rehearsal
   std::ofstream tab(res.file("samples.csv"));
   tab << "sample";
   for (const auto& r : wall::ranges()) tab << ',' << r.name;
   tab << ",runout_m,wall_s\n";
-  for (int i = 0; i < wall::kSamples; ++i) {
+  for (int i = 0; i < points; ++i) {
     char name[64];
     std::snprintf(name, sizeof name, "six_block_sample%s_%02d", suffix.c_str(), i);
     const auto j = load(res.dir(), name);
     if (!j) { ++missing; continue; }
     const auto& s = j->at("sample");
+    // A point of another design (another N or seed: a stale file in a shared results folder) is
+    // not a point of this sample.
+    if (s.at("of").get<int>() != points || s.at("seed").get<unsigned long>() != wall::kSeed) { ++other_design; continue; }
+    if (s.contains("end_time_s") && s.at("end_time_s").get<double>() < 6.1)
+      shortened = std::max(shortened, 6.1 - s.at("end_time_s").get<double>());
     if (!s.at("completed").get<bool>()) { ++failed; continue; }
     // A wall still creeping at the end time (the surface contact's standing wall, README) enters
     // with its position then: a lower bound of a run-out that grows by ~0.25 mm/s, far below u_input.
@@ -107,9 +122,13 @@ int main(int argc, char** argv) {
   tab.close();
   res.series("samples", res.file("samples.csv"));
   const std::size_t n = y.size();
-  res.add({"sample points gathered (completed without a guard stop)", static_cast<double>(n), static_cast<double>(wall::kSamples),
-           static_cast<double>(wall::kSamples), "-", src, Check::at_least});
+  res.add({"sample points gathered (completed without a guard stop)", static_cast<double>(n), static_cast<double>(points),
+           static_cast<double>(points), "-", src, Check::at_least});
   if (missing) res.note(std::to_string(missing) + " sample result file(s) missing (not run)");
+  if (other_design)
+    res.note(std::to_string(other_design) + " sample result file(s) from another design (not " + std::to_string(points) +
+             " points, seed " + std::to_string(wall::kSeed) + "): left out");
+  if (shortened > 0) res.note("some points ran a window shortened by --end (a rehearsal): their run-outs are not final");
   if (failed) res.note(std::to_string(failed) + " sample(s) stopped by a guard: left out");
   if (!creeping.empty()) {
     std::string list;
