@@ -31,8 +31,8 @@ int main(int argc, char** argv) {
   if (o.results.empty() || o.out.empty()) return usage("--results and --out are required");
   try {
     const auto s = vv::write_report(o);
-    std::printf("report: %zu cases, %zu failed, %zu unreadable -> %s/index.html, %s/report.md\n", s.cases, s.failed,
-                s.unreadable, o.out.c_str(), o.out.c_str());
+    std::printf("report: %zu cases, %zu failed, %zu unreadable, %zu batch jobs failed -> %s/index.html, %s/report.md\n",
+                s.cases, s.failed, s.unreadable, s.failed_jobs, o.out.c_str(), o.out.c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vv_report: the report could not be written: %s\n", e.what());

@@ -56,6 +56,19 @@ std::vector<const CaseResult*> failures_first(const ResultsSet& r) {
   return v;
 }
 
+// "job six_block_sample_03.run (slurm 12_3): TIMEOUT after 60 s of its 60 s limit; <detail>"
+std::string job_failure_text(const FailedJob& j) {
+  std::string t = "job " + j.job;
+  if (!j.scheduler.empty() || !j.job_id.empty()) t += " (" + j.scheduler + (j.job_id.empty() ? "" : " " + j.job_id) + ")";
+  t += ": " + j.state;
+  if (j.exit_code) t += ", exit status " + std::to_string(*j.exit_code);
+  if (j.elapsed_s) t += ", after " + seconds(*j.elapsed_s);
+  if (j.time_limit_s && *j.time_limit_s > 0) t += " (limit " + seconds(*j.time_limit_s) + ")";
+  if (!j.detail.empty()) t += "; " + j.detail;
+  if (!j.log.empty()) t += "; log " + j.log;
+  return t;
+}
+
 Section summary(const ResultsSet& r) {
   Section s{"summary", "Summary"};
   std::size_t failed = 0, metrics = 0, failed_metrics = 0, info = 0;
@@ -67,17 +80,20 @@ Section summary(const ResultsSet& r) {
       failed_metrics += !m.passed;
     }
   }
-  const bool all_ok = failed == 0 && r.errors.empty() && !r.cases.empty();
+  const bool all_ok = failed == 0 && r.errors.empty() && r.failed_jobs.empty() && !r.cases.empty();
   s.blocks.push_back(
       Paragraph{std::to_string(r.cases.size()) + " cases, " + std::to_string(r.cases.size() - failed) + " passed, " +
                     std::to_string(failed) + " failed; " + std::to_string(metrics) + " judged metrics, " +
                     std::to_string(failed_metrics) + " failed" +
                     (r.errors.empty() ? "" : "; " + std::to_string(r.errors.size()) + " results files unreadable") +
+                    (r.failed_jobs.empty() ? "" : "; " + std::to_string(r.failed_jobs.size()) + " batch jobs failed") +
                     (r.cases.empty() ? ". No results: no case ran." : ".") +
                     (info ? " " + std::to_string(info) + " info metrics (not judged) are in Case details." : ""),
                 all_ok ? Style::pass : Style::fail});
   BulletList fails;
   for (const auto& e : r.errors) fails.items.push_back({"unreadable results: " + e.message, Style::fail});
+  // A failed batch job by its name first: its case may have no results at all (timed out, never ran).
+  for (const auto& j : r.failed_jobs) fails.items.push_back({job_failure_text(j), Style::fail});
   for (const auto* c : failures_first(r)) {
     if (!case_failed(*c)) break;
     if (c->metrics.empty()) fails.items.push_back({c->name + ": wrote no metrics", Style::fail});
@@ -112,6 +128,18 @@ Section summary(const ResultsSet& r) {
                           {std::to_string(ok) + " / " + std::to_string(n), ok < n ? Style::fail : Style::plain},
                           {failing.empty() ? "-" : failing, failing.empty() ? Style::plain : Style::fail},
                           {seconds(c->wall_time_s)}});
+  }
+  // A case whose job failed before it wrote results has no row above: one from its marker.
+  std::set<std::string> rowed;
+  for (const auto& j : r.failed_jobs) {
+    const std::string name = j.case_name.empty() ? j.job : j.case_name;
+    if (r.find(name) || !rowed.insert(name).second) continue;
+    cases.rows.insert(cases.rows.begin(), {{name, Style::fail},
+                                           {"-"},
+                                           {"FAIL (job " + j.state + ")", Style::fail},
+                                           {"no results", Style::fail},
+                                           {job_failure_text(j), Style::fail},
+                                           {j.elapsed_s ? seconds(*j.elapsed_s) : "-"}});
   }
   if (!cases.rows.empty()) s.blocks.push_back(cases);
   // Only judged metrics (and any metric that failed): what a reviewer reads first. Info metrics
@@ -646,6 +674,10 @@ void copy_results(const ResultsSet& r, const fs::path& dest) {
   }
   for (const auto& e : r.errors)
     if (fs::exists(e.file)) fs::copy(e.file, dest / e.file.filename(), opts);
+  for (const auto& j : r.failed_jobs) {
+    fs::create_directories(dest / "failed_jobs");
+    fs::copy(j.file, dest / "failed_jobs" / j.file.filename(), opts);
+  }
 }
 
 }  // namespace
@@ -706,6 +738,7 @@ ReportSummary write_report(const ReportOptions& o) {
   ReportSummary s;
   s.cases = r.cases.size();
   s.unreadable = r.errors.size();
+  s.failed_jobs = r.failed_jobs.size();
   for (const auto& c : r.cases) s.failed += case_failed(c);
   return s;
 }

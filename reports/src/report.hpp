@@ -27,7 +27,7 @@ struct ReportOptions {
   std::optional<std::filesystem::path> baseline;
 };
 struct ReportSummary {
-  std::size_t cases = 0, failed = 0, unreadable = 0;
+  std::size_t cases = 0, failed = 0, unreadable = 0, failed_jobs = 0;
 };
 // Renders everything; throws (std::filesystem_error, sph::InputError) only when the report cannot
 // be written - failed cases are content, not errors.

@@ -246,6 +246,33 @@ ResultsSet load_results(const std::filesystem::path& dir) {
       set.errors.push_back({f, f.string() + ": not valid JSON: " + e.what()});
     }
   }
+  if (fs::is_directory(dir / "failed_jobs")) {
+    std::vector<fs::path> markers;
+    for (const auto& e : fs::directory_iterator(dir / "failed_jobs"))
+      if (e.is_regular_file() && e.path().extension() == ".json") markers.push_back(e.path());
+    std::sort(markers.begin(), markers.end());
+    for (const auto& f : markers) {
+      try {
+        std::ifstream in(f);
+        const json j = json::parse(in);
+        FailedJob b;
+        b.file = f;
+        b.job = j.at("job").get<std::string>();
+        b.case_name = j.value("case", "");
+        b.scheduler = j.value("scheduler", "");
+        b.job_id = j.value("job_id", "");
+        b.state = j.value("state", "FAILED");
+        b.detail = j.value("detail", "");
+        b.log = j.value("log", "");
+        if (j.contains("exit_code") && j["exit_code"].is_number_integer()) b.exit_code = j["exit_code"].get<int>();
+        if (j.contains("elapsed_s") && j["elapsed_s"].is_number()) b.elapsed_s = j["elapsed_s"].get<double>();
+        if (j.contains("time_limit_s") && j["time_limit_s"].is_number()) b.time_limit_s = j["time_limit_s"].get<double>();
+        set.failed_jobs.push_back(std::move(b));
+      } catch (const nlohmann::json::exception& e) {
+        set.errors.push_back({f, f.string() + ": not a failed-job marker (needs \"job\"): " + e.what()});
+      }
+    }
+  }
   std::sort(set.cases.begin(), set.cases.end(),
             [](const CaseResult& a, const CaseResult& b) { return a.name < b.name; });
   // Two files claiming one case: keep the first, report the second as unreadable.

@@ -79,16 +79,27 @@ struct LoadError {
   std::string message;
 };
 
+// A batch job that did not pass (./vv report --slurm, cluster/README.md): DIR/failed_jobs/<test>.json,
+// written by the job that collects the others' states before the report renders. Its case may have
+// no results (the run failed, timed out or never started), so the summary names the job itself.
+struct FailedJob {
+  std::filesystem::path file;
+  std::string job, case_name, scheduler, job_id, state, detail, log;
+  std::optional<int> exit_code;
+  std::optional<double> elapsed_s, time_limit_s;
+};
+
 struct ResultsSet {
   std::filesystem::path dir;
   std::vector<CaseResult> cases;  // sorted by name
   std::vector<LoadError> errors;
+  std::vector<FailedJob> failed_jobs;  // sorted by job name
   const CaseResult* find(const std::string& name) const;
 };
 
 // Parses one results document; throws sph::InputError naming the file, the key and what is allowed.
 CaseResult parse_case(const nlohmann::json& j, const std::filesystem::path& file);
-// Reads every *.json directly in dir (throws sph::InputError when dir is not a directory).
+// Reads every *.json directly in dir and the failed-job markers in dir/failed_jobs (throws sph::InputError when dir is not a directory).
 ResultsSet load_results(const std::filesystem::path& dir);
 
 }  // namespace vv

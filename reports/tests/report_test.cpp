@@ -490,3 +490,28 @@ TEST_F(Scratch, SuiteSensitivityIsReportedAndAMutantThatNowSurvivesFailsTheAudit
   p = audit_exe();  // a quick-tier results directory without the mutation run: not vanished
   EXPECT_EQ(p.exit_code, 0) << p.out;
 }
+
+// A batch job that failed (./vv report --slurm writes DIR/failed_jobs/<test>.json) is named in the
+// summary, in red, with its state; a case it left without results gets a red row of its own, and
+// the marker is copied into the report's results.
+TEST_F(Scratch, SummaryNamesAFailedBatchJobInRed) {
+  fs::create_directories(results() / "failed_jobs");
+  std::ofstream(results() / "failed_jobs" / "test_fixture_slow.run.json")
+      << json{{"job", "test_fixture_slow.run"}, {"case", "test_fixture_slow"}, {"scheduler", "slurm"}, {"job_id", "41"},
+              {"state", "TIMEOUT"}, {"elapsed_s", 60}, {"time_limit_s", 60}, {"detail", "killed at the job's time limit of 60 s"}}
+             .dump();
+  const auto p = report_exe(baseline());
+  ASSERT_EQ(p.exit_code, 0) << p.out;
+  EXPECT_NE(p.out.find("1 batch jobs failed"), std::string::npos) << p.out;
+  const std::string md = slurp(out() / "report.md");
+  EXPECT_NE(md.find("**job test_fixture_slow.run (slurm 41): TIMEOUT"), std::string::npos) << md;
+  EXPECT_NE(md.find("1 batch jobs failed"), std::string::npos);
+  const std::string html = slurp(out() / "index.html");
+  EXPECT_NE(html.find("<li class=\"fail\">job test_fixture_slow.run (slurm 41): TIMEOUT"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"fail\">FAIL (job TIMEOUT)</td>"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out() / "results" / "failed_jobs" / "test_fixture_slow.run.json"));
+  // A marker that is not one is a failure too, never skipped.
+  std::ofstream(results() / "failed_jobs" / "bad.json") << "{}";
+  ASSERT_EQ(report_exe(baseline()).exit_code, 0);
+  EXPECT_NE(slurp(out() / "report.md").find("not a failed-job marker"), std::string::npos);
+}
