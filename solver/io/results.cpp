@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <stdexcept>
 
@@ -183,6 +184,51 @@ bool has_flag(int argc, char** argv, const std::string& flag) {
   for (int i = 1; i < argc; ++i)
     if (flag == argv[i]) return true;
   return false;
+}
+
+std::string read_requirement(const std::string& readme_path) {
+  std::ifstream in(readme_path);
+  if (!in) throw std::runtime_error(readme_path + ": cannot read the case README");
+  const std::string label = "**Requirement.**";
+  std::string line, text;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    const bool label_line = !inside;
+    if (label_line) {
+      if (line.rfind(label, 0) != 0) continue;
+      inside = true;
+      line.erase(0, label.size());
+    }
+    const auto b = line.find_first_not_of(" \t\r");
+    if (b == std::string::npos) {
+      if (label_line) continue;  // the label alone on its line
+      break;                     // the blank line that ends the paragraph
+    }
+    const auto e = line.find_last_not_of(" \t\r");
+    text += (text.empty() ? "" : " ") + line.substr(b, e - b + 1);
+  }
+  if (!inside)
+    throw std::runtime_error(readme_path + ": no paragraph opening with '" + label + "' (the case's requirement)");
+  std::string plain;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '`') continue;
+    if (text.compare(i, 2, "**") == 0) {
+      ++i;
+      continue;
+    }
+    plain += text[i];
+  }
+  if (plain.empty()) throw std::runtime_error(readme_path + ": the '" + label + "' paragraph is empty");
+  return plain;
+}
+
+std::string case_requirement(const std::string& readme_path) {
+  try {
+    return read_requirement(readme_path);
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    std::exit(2);
+  }
 }
 
 std::string format_number(double value, const char* format) {

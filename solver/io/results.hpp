@@ -95,4 +95,16 @@ std::string option_text(int argc, char** argv, const std::string& flag, const st
 // Whether a case program's command line holds the switch `flag` (e.g. "--full").
 bool has_flag(int argc, char** argv, const std::string& flag);
 
+// A case's requirement as its README states it, so the text has one home (the README) and the
+// results, the report and --help repeat it: the paragraph that opens with "**Requirement.**", up to
+// the next blank line, without that label, its lines trimmed and joined by single spaces, and with
+// Markdown's ` and ** marks dropped (the report prints it as plain text). Throws
+// std::runtime_error naming the file when it cannot be read or holds no such paragraph.
+std::string read_requirement(const std::string& readme_path);
+
+// read_requirement for a case program's CaseResults: a README that cannot be read or lacks the
+// paragraph ends the program with that message and status 2 before anything runs (an uncaught
+// exception would abort with a core dump instead).
+std::string case_requirement(const std::string& readme_path);
+
 }  // namespace sph
