@@ -61,5 +61,20 @@ TEST(CaseRequirement, CaseProgramExitsWithStatus2NamingTheFile) {
   EXPECT_EXIT(case_requirement(p), ::testing::ExitedWithCode(2), "sph_case_requirement_exit.md");
 }
 
+// Every README a case program takes its requirement from (case_requirement(SPH_CASE_DIR ...)) has
+// the paragraph: an edit that drops it fails here, not only when the case runs.
+TEST(CaseRequirement, EveryCaseReadmeTheProgramsReadHasOne) {
+  for (const char* dir :
+       {"validation/bar_collapse", "validation/column_collapse", "validation/six_block_limit_equilibrium",
+        "verification/block_stack", "verification/elastic_column", "verification/flat_stop",
+        "verification/hertz_contact", "verification/mms", "verification/newmark_sliding_block",
+        "verification/oscillating_plate", "verification/sliding_block", "verification/soil_collapse_demo",
+        "verification/soil_wall_friction", "verification/time_step_study"}) {
+    const std::string text = read_requirement(std::string(SPH_SOURCE_DIR) + "/" + dir + "/README.md");
+    EXPECT_GT(text.size(), 40u) << dir;
+    EXPECT_EQ(text.find("Run:"), std::string::npos) << dir << ": how to run it is not the requirement";
+  }
+}
+
 }  // namespace
 }  // namespace sph

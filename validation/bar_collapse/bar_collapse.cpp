@@ -202,10 +202,7 @@ Level run(const std::string& path, double dx, const Profile& exp_surface, const 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CaseResults res(argc, argv, "validation",
-                  "The solver shall reproduce the final deposit of the aluminium-rod column collapse of Bui et al. "
-                  "(2008): toe within 5 %, height at the wall within 3 %, free-surface RMS under 5 % of the initial "
-                  "height and failure-line angle within 3 deg of the experiment.");
+  CaseResults res(argc, argv, "validation", case_requirement(SPH_CASE_DIR "/README.md"));
   const bool full = res.full();
   const std::string path = std::string(SPH_CASE_DIR) + "/bar_collapse.toml";
   const std::string data = std::string(SPH_DATA_DIR) + "/bar_collapse/";

@@ -109,10 +109,7 @@ double scaling_runout(double a, double d0) { return d0 * (1.0 + std::min(1.2 * a
 }  // namespace
 
 int main(int argc, char** argv) {
-  CaseResults res(argc, argv, "stability",
-                  "The solver shall run the granular column-collapse family (aspect ratio 0.5-8, the bar-collapse "
-                  "material on a fixed base) to rest at every level without a guard stop or a particle thrown above "
-                  "the column, and leave the top of the a = 0.5 column at its initial height within 2 %.");
+  CaseResults res(argc, argv, "stability", case_requirement(SPH_CASE_DIR "/README.md"));
   const bool full = res.full();
   const std::string path = std::string(SPH_SOURCE_DIR) + "/validation/bar_collapse/bar_collapse.toml";
   // --aspect A (repeatable): only those columns of the family, e.g. one a's three levels by hand.

@@ -122,11 +122,7 @@ std::pair<double, int> course_sliding(const WallResult& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CaseResults res(argc, argv, "validation",
-                  "The limit-equilibrium reference of the six-block wall (Coulomb's trial wedge behind the stepped "
-                  "wall, analysis/limit_equilibrium.hpp) shall give, with the paper's inputs, a critical number of "
-                  "courses (the smallest n with FS_sliding < 1) equal to the experiment's: 5 courses stood, 6 "
-                  "collapsed; for every idealisation of the stepped back.");
+  CaseResults res(argc, argv, "validation", case_requirement(SPH_CASE_DIR "/README.md"));
   const std::string scene = std::string(SPH_DATA_DIR) + "/scenes/six_block_collapse.toml";
   const SegmentalWall paper = wall_from_scene(scene);
 

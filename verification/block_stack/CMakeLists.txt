@@ -1,5 +1,6 @@
 add_executable(case_block_stack block_stack.cpp)
 target_link_libraries(case_block_stack PRIVATE sphcore vv_warnings)
+target_compile_definitions(case_block_stack PRIVATE SPH_CASE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(case_block_stack PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common)
 # Known deviations (README): at 0.9 of the tipping limit the stack, dropped onto unloaded contacts,
 # falls (particle model at both stiffnesses, surface model at 6.9 GPa) or still rocks at 5.5 Hz at

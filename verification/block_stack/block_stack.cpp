@@ -129,11 +129,7 @@ std::string mm(double x) { return format_number(1e3 * x, "%.2f mm"); }
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each run's line as it finishes
-  CaseResults res(argc, argv, "verification",
-                  "Blocks stacked on a fixed base without soil shall come to rest: one block's bounce on its contact "
-                  "decays with the damping ratio set; the slowest mode of a stack of six, straight or set back up to "
-                  "0.9 of the static tipping limit, decays at least as fast as its contact dashpots imply (README); "
-                  "once settled, no block moves by more than 1e-6 m over the rest window.");
+  CaseResults res(argc, argv, "verification", case_requirement(SPH_CASE_DIR "/README.md"));
   const bool full = res.full();
   // Quick: set-backs 0, 1/2 and 9/10 of the tipping limit over 0.6 s; full: five over 2 s.
   const std::vector<double> fractions = full ? std::vector<double>{0, 0.25, 0.5, 0.75, 0.9} : std::vector<double>{0, 0.5, 0.9};

@@ -62,10 +62,7 @@ double measured_period(const std::vector<double>& t, const std::vector<double>& 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CaseResults res(argc, argv, "verification",
-                  "The solver shall reproduce the static stress profile and settlement of an elastic column "
-                  "under gravity (relative L2 error of sigma_yy under 2 % at 40 particles over H) and its "
-                  "fundamental period 4H/c_p.");
+  CaseResults res(argc, argv, "verification", case_requirement(SPH_CASE_DIR "/README.md"));
   const bool full = res.full();
   const std::string scene_path = std::string(SPH_CASE_DIR) + "/column.toml";
   const Scene base = load_scene(scene_path);

@@ -54,10 +54,7 @@ Stop run(const std::string& model, const vv::BlockMaterial& m, double v0, double
 }  // namespace
 
 int main(int argc, char** argv) {
-  CaseResults res(argc, argv, "verification",
-                  "A block pushed along a flat fixed base at v0 with Coulomb friction mu shall stop within 1 % of "
-                  "v0^2/(2 mu g), lift off the base by less than 1 % of its height and rotate by less than 1e-3 rad, "
-                  "for a stiff (69 GPa) and a soft (100 MPa) block, v0 = 0.5-2 m/s, mu = 0.5 and 0.6.");
+  CaseResults res(argc, argv, "verification", case_requirement(SPH_CASE_DIR "/README.md"));
   const std::string src = "v0^2/(2 mu g): constant deceleration mu g while sliding (derived, README)";
   const vv::BlockMaterial stiff{}, soft{2701.3, 1e8, 0.3};
   constexpr double H = 0.025;  // block height, m

@@ -199,10 +199,7 @@ Impact run_impact(bool wall, double v0, double zeta, double dt, bool keep_series
 }  // namespace
 
 int main(int argc, char** argv) {
-  CaseResults res(argc, argv, "verification",
-                  "The normal contact law shall be F = K delta^1.5 at every step; with damping off the impact shall "
-                  "give delta_max = (5 m* v0^2/(4K))^(2/5), t_c = 2.9432 delta_max/v0 and restitution 1 within 1e-3, "
-                  "converging in dt against a GSL rk8pd solution; damped restitution and a block drop are reported.");
+  CaseResults res(argc, argv, "verification", case_requirement(SPH_CASE_DIR "/README.md"));
   gsl_set_error_handler_off();
   const std::string src = "energy balance of m* x'' = -K x^1.5 (derived, README)";
 

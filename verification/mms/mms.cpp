@@ -49,11 +49,7 @@ nlohmann::json judge(CaseResults& res, const std::string& what, const std::vecto
 }  // namespace
 
 int main(int argc, char** argv) {
-  CaseResults res(argc, argv, "verification",
-                  "The SPH solid solver shall converge with observed order >= 1.5 (expected 2) in dx at fixed "
-                  "h/dx to the lattice limiting error of Quinlan et al. (2006) on a manufactured elastic solution, "
-                  "that limit shall be the one predicted by the lattice first moment, and the leapfrog shall have "
-                  "order 2 +- 0.1 in dt.");
+  CaseResults res(argc, argv, "verification", case_requirement(SPH_CASE_DIR "/README.md"));
   const bool full = res.full();
   const std::string path = std::string(SPH_CASE_DIR) + "/mms.toml";
   const Scene base = load_scene(path);

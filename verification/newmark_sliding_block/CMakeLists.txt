@@ -1,5 +1,6 @@
 add_executable(case_newmark_sliding_block newmark_sliding_block.cpp)
 target_link_libraries(case_newmark_sliding_block PRIVATE sphcore vv_warnings)
+target_compile_definitions(case_newmark_sliding_block PRIVATE SPH_CASE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(case_newmark_sliding_block PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common)
 vv_add_case(newmark_sliding_block COMMAND case_newmark_sliding_block KIND verification TIER quick TIMEOUT 600)
 vv_add_case(newmark_sliding_block_full COMMAND case_newmark_sliding_block KIND verification TIER full TIMEOUT 3600)

@@ -113,11 +113,7 @@ Comparison run(const Motion& m, const std::string& model, const vv::BlockMateria
 }  // namespace
 
 int main(int argc, char** argv) {
-  CaseResults res(argc, argv, "verification",
-                  "A block on a shaken base with Coulomb friction mu = 0.6 shall slide relative to the base as Newmark's "
-                  "rigid-plastic block: the permanent displacement and the displacement history within 2 % of the "
-                  "reference's peak displacement, on a flat base (two-way sliding, 1-8 Hz) and on a 10 deg slope "
-                  "(one-way ratchet downhill).");
+  CaseResults res(argc, argv, "verification", case_requirement(SPH_CASE_DIR "/README.md"));
   const bool full = res.full();
   const std::string src = "Newmark (1965) rigid-plastic sliding block, GSL rk8pd with stick-slip events (README)";
   const double yield = kMu * kG;

@@ -1,5 +1,6 @@
 add_executable(case_oscillating_plate oscillating_plate.cpp)
 target_link_libraries(case_oscillating_plate PRIVATE sphcore vv_warnings)
+target_compile_definitions(case_oscillating_plate PRIVATE SPH_CASE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 # Full tier: 60-85 min on two threads (5,042 s measured on a shared machine) (the two H/dx = 20 runs are most of it), so it reserves two
 # cores; the timeout allows for a machine twice as slow. No known deviation: the judged runs
 # (hourglass control, README) pass.

@@ -358,11 +358,7 @@ std::vector<Config> plate_configs(const std::vector<int>& judged) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CaseResults res(argc, argv, "verification",
-                  "With the artificial stress on, the SPH plate clamped at its root and set swinging in its first "
-                  "bending mode shall swing for at least 5 periods with a period within 5 % of Timoshenko beam "
-                  "theory at each of two resolutions, its minimum pair distance above 0.5 dx; the runs without it, "
-                  "and with the plain SPH velocity gradient, are reported.");
+  CaseResults res(argc, argv, "verification", case_requirement(SPH_CASE_DIR "/README.md"));
   // Judged: the corrected velocity gradient at H/dx = 10 and 20 (--per-thickness N, repeatable, picks
   // others).
   std::vector<int> judged;

@@ -125,10 +125,7 @@ double rk8pd_distance(double theta, double T) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CaseResults res(argc, argv, "verification",
-                  "A rigid block on a plane inclined at theta with mu = 0.6 shall slide with x = g (sin - mu cos) t^2/2 "
-                  "(distance error < 2 % when tan(theta) - mu >= 0.1) and shall not creep (< 1e-6 m over 1 s after 0.1 s "
-                  "of settling) when tan(theta) < mu - 0.05; on a flat plane it shall stop after v0^2/(2 mu g).");
+  CaseResults res(argc, argv, "verification", case_requirement(SPH_CASE_DIR "/README.md"));
   const bool full = res.full();
   gsl_set_error_handler_off();
   const std::string src = "Newton's law with Coulomb friction (derived, README)";

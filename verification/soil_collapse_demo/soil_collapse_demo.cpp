@@ -110,10 +110,7 @@ Outcome run(const std::string& path, double dx, bool artificial_stress, const st
 }  // namespace
 
 int main(int argc, char** argv) {
-  CaseResults res(argc, argv, "stability",
-                  "The solver shall run a cohesionless Drucker-Prager soil block (the paper's model ground) "
-                  "released against a free face through large deformation to rest, without NaN, without a particle "
-                  "escaping, and with every particle's stress inside the yield surface to round-off after every update.");
+  CaseResults res(argc, argv, "stability", case_requirement(SPH_CASE_DIR "/README.md"));
   const bool full = res.full();
   const std::string path = std::string(SPH_CASE_DIR) + "/collapse.toml";
   const double dx = full ? 0.0025 : 0.00625;  // quick: 16 particles over the height

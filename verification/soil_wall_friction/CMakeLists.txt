@@ -1,5 +1,6 @@
 add_executable(case_soil_wall_friction soil_wall_friction.cpp)
 target_link_libraries(case_soil_wall_friction PRIVATE sphcore vv_warnings)
+target_compile_definitions(case_soil_wall_friction PRIVATE SPH_CASE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(case_soil_wall_friction PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common)
 # Known deviations (README "Layers"): a layer of several rows on a fixed base is held more than the
 # Coulomb limit allows (the images' shear and viscosity are not capped at tan(phi) N); red in the report.

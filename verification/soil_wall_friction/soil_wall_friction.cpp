@@ -55,11 +55,7 @@ Slide slide(int rows, int cols, double phi_deg, double tilt_deg, double v0, doub
 }  // namespace
 
 int main(int argc, char** argv) {
-  CaseResults res(argc, argv, "verification",
-                  "The solver shall hold cohesionless soil sliding on a fixed wall with Coulomb friction of the "
-                  "soil's own friction angle: on a flat base from v0 the soil stops after v0^2 / (2 g tan phi) in "
-                  "v0 / (g tan phi), on a base inclined at theta > phi it slides x = g (sin theta - tan phi "
-                  "cos theta) t^2 / 2, each within 3 % (a lone grain) and 5 % (a layer).");
+  CaseResults res(argc, argv, "verification", case_requirement(SPH_CASE_DIR "/README.md"));
   const std::string coulomb = "Coulomb friction, tan(phi) of the soil (README)";
   // 3 %: a grain starts stress-free dx/2 above the base and settles onto its image in the first few
   // ms, held less meanwhile; the measured excess travel is 0.4-1.2 % (README). A friction coefficient

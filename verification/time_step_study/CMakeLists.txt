@@ -1,6 +1,7 @@
 add_executable(case_time_step_study time_step_study.cpp)
 target_link_libraries(case_time_step_study PRIVATE sphcore GSL::gsl vv_warnings)
 target_compile_definitions(case_time_step_study PRIVATE
+  SPH_CASE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   VV_CASE_ELASTIC_COLUMN="$<TARGET_FILE:case_elastic_column>"
   VV_CASE_BAR_COLLAPSE="$<TARGET_FILE:case_bar_collapse>"
   VV_CASE_SIX_BLOCK="$<TARGET_FILE:case_six_block_collapse>")

@@ -77,10 +77,7 @@ std::optional<nlohmann::json> run_point(const Subject& s, double cfl, const std:
 }  // namespace
 
 int main(int argc, char** argv) {
-  CaseResults res(argc, argv, "verification",
-                  "Each studied case's time step (its scene's time.cfl) shall keep the time-discretisation error of "
-                  "its judged metric within a tenth of its spatial error, or within twice its scatter where that "
-                  "is larger.");
+  CaseResults res(argc, argv, "verification", case_requirement(SPH_CASE_DIR "/README.md"));
   for (int i = 1; i < argc; ++i) g_reuse = g_reuse || std::string(argv[i]) == "--reuse";
   const std::string dir = res.file("points");
   std::filesystem::create_directories(dir);
