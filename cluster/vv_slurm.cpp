@@ -288,6 +288,8 @@ void expand_points(std::vector<Test>& tests, int n, const fs::path& results) {
       }
     }
     for (auto& t : kept) {
+      std::smatch m;
+      if (std::regex_match(t.name, m, kElement) && m[1] == prefix) continue;  // the new elements themselves
       const auto before = t.required.size();
       std::erase_if(t.required, [&](const std::string& f) { return old_fixtures.count(f) > 0; });
       if (t.required.size() != before) {
