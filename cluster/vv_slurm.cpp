@@ -564,6 +564,25 @@ int submit(const Options& o, fs::path& plan_out) {
           if (std::count(u.setup.begin(), u.setup.end(), f) || std::count(u.required.begin(), u.required.end(), f)) need(u.name);
     }
   }
+  // A fixture's cleanup (the report) waits for the checks too, though CTest does not order them:
+  // it costs one scheduling pass and lets its collect step name a failed check as well. Every job
+  // that does not itself wait for the cleanup is added.
+  for (std::size_t c = 0; c < plan.jobs.size(); ++c) {
+    bool is_cleanup = false;
+    for (auto i : plan.jobs[c].tests) is_cleanup = is_cleanup || !plan.tests[i].cleanup.empty();
+    if (!is_cleanup) continue;
+    std::function<bool(std::size_t, std::set<std::size_t>&)> waits_for_c = [&](std::size_t k, std::set<std::size_t>& seen) {
+      if (k == c) return true;
+      if (!seen.insert(k).second) return false;
+      for (auto d : plan.jobs[k].deps)
+        if (waits_for_c(d, seen)) return true;
+      return false;
+    };
+    for (std::size_t k = 0; k < plan.jobs.size(); ++k) {
+      std::set<std::size_t> seen;
+      if (k != c && !waits_for_c(k, seen)) plan.jobs[c].deps.insert(k);
+    }
+  }
   // Submission order: every job after the jobs it waits for.
   std::vector<std::size_t> sorted;
   std::vector<int> mark(plan.jobs.size(), 0);

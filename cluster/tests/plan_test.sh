@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # cli.vv_slurm_plan: the jobs vv_slurm plans from a fabricated CTest list (ctest_list.json), a dry run
 # without a scheduler. A family NAME_NN is one array, its checks an array after it, the gather after
-# the family, the report (fixture cleanup) after every run; PROCESSORS gives the cpus, TIMEOUT the
+# the family, the report (fixture cleanup) after every run and check; PROCESSORS gives the cpus, TIMEOUT the
 # limit (+1 min); unit tests are left out; --points N rebuilds the family with N elements; bad options
 # name the option and the allowed values (exit 2).
 set -euo pipefail
@@ -13,7 +13,8 @@ grep -qF "'--job-name=vv:pt_[00-01].run' '--cpus-per-task=2' '--ntasks=1' '--nod
 grep -qF "'--array=0,1'" <<<"$out" || fail "array indices"
 grep -F "'--job-name=vv:pt_[00-01].check'" <<<"$out" | grep -qF "'--dependency=afterany:<pt_[00-01].run>'" || fail "checks after runs"
 grep -F "'--job-name=vv:gather.run'" <<<"$out" | grep -qF "'--dependency=afterany:<pt_[00-01].run>'" || fail "gather after the family"
-grep -F "'--job-name=vv:report'" <<<"$out" | grep -qF "afterany:<pt_[00-01].run>:<gather.run>" || fail "report after every run"
+grep -F "'--job-name=vv:report'" <<<"$out" | grep -qF "afterany:<pt_[00-01].run>:<pt_[00-01].check>:<gather.run>'" \
+  || fail "report after every run and check"
 grep -qF "unit_a" <<<"$out" && fail "a unit test was planned"
 grep -qF "6 tests in 4 jobs (2 arrays)" <<<"$out" || fail "job count"
 out="$(plan --label full --points 3 --threads 1 --time 5)"; echo "$out"

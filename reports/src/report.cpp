@@ -62,11 +62,20 @@ std::string job_failure_text(const FailedJob& j) {
   if (!j.scheduler.empty() || !j.job_id.empty()) t += " (" + j.scheduler + (j.job_id.empty() ? "" : " " + j.job_id) + ")";
   t += ": " + j.state;
   if (j.exit_code) t += ", exit status " + std::to_string(*j.exit_code);
-  if (j.elapsed_s) t += ", after " + seconds(*j.elapsed_s);
-  if (j.time_limit_s && *j.time_limit_s > 0) t += " (limit " + seconds(*j.time_limit_s) + ")";
+  const bool ran = j.state != "NOT_RUN" && j.state != "NEVER_STARTED";
+  if (ran && j.elapsed_s) t += ", after " + seconds(*j.elapsed_s);
+  if (ran && j.time_limit_s && *j.time_limit_s > 0) t += " (limit " + seconds(*j.time_limit_s) + ")";
   if (!j.detail.empty()) t += "; " + j.detail;
   if (!j.log.empty()) t += "; log " + j.log;
   return t;
+}
+
+// The jobs that failed themselves before those not run because of them (a check after its run).
+std::vector<const FailedJob*> causes_first(const std::vector<FailedJob>& jobs) {
+  std::vector<const FailedJob*> v;
+  for (const auto& j : jobs) v.push_back(&j);
+  std::stable_sort(v.begin(), v.end(), [](auto* a, auto* b) { return (a->state == "NOT_RUN") < (b->state == "NOT_RUN"); });
+  return v;
 }
 
 Section summary(const ResultsSet& r) {
@@ -93,7 +102,7 @@ Section summary(const ResultsSet& r) {
   BulletList fails;
   for (const auto& e : r.errors) fails.items.push_back({"unreadable results: " + e.message, Style::fail});
   // A failed batch job by its name first: its case may have no results at all (timed out, never ran).
-  for (const auto& j : r.failed_jobs) fails.items.push_back({job_failure_text(j), Style::fail});
+  for (const auto* j : causes_first(r.failed_jobs)) fails.items.push_back({job_failure_text(*j), Style::fail});
   for (const auto* c : failures_first(r)) {
     if (!case_failed(*c)) break;
     if (c->metrics.empty()) fails.items.push_back({c->name + ": wrote no metrics", Style::fail});
@@ -131,7 +140,8 @@ Section summary(const ResultsSet& r) {
   }
   // A case whose job failed before it wrote results has no row above: one from its marker.
   std::set<std::string> rowed;
-  for (const auto& j : r.failed_jobs) {
+  for (const auto* jp : causes_first(r.failed_jobs)) {
+    const FailedJob& j = *jp;
     const std::string name = j.case_name.empty() ? j.job : j.case_name;
     if (r.find(name) || !rowed.insert(name).second) continue;
     cases.rows.insert(cases.rows.begin(), {{name, Style::fail},
