@@ -245,12 +245,8 @@ int main(int argc, char** argv) {
     const bool ok = err_d <= 1e-3 && err_t <= 1e-3 && std::abs(e - 1) <= 1e-3;
     review_ok[model] = (review_ok.count(model) ? review_ok[model] : true) && ok;
   };
-  for (bool wall : {false, true}) {
-    const std::string tag = wall ? "disc-wall" : "disc-disc";
-    const Law law = law_of(wall);
-    const double dmax = std::pow(5 * law.m_eff * v0 * v0 / (4 * law.K), 0.4), tc = tc_const * dmax / v0;
-    const Impact r = run_impact(wall, v0, 0.0, tc / 200, true);
-    const double Fmax = law.K * std::pow(dmax, 1.5);
+  // The judged metrics of an undamped impact, the same for both contact models (each against its own law).
+  auto add_undamped_impact = [&](const std::string& tag, const Impact& r, double dmax, double tc, double Fmax) {
     // The force the effect applied is the law at the step's overlap: round-off of ~1e-12 Fmax.
     res.add({tag + ": max |F - K delta^1.5| / F_max", r.max_law_error / Fmax, 0.0, 1e-9, "-",
              "eq. 19-20 with the 2D convention", Check::at_most});
@@ -259,6 +255,14 @@ int main(int argc, char** argv) {
     res.add({tag + ": t_c rel. error", std::abs(r.t_c - tc) / tc, 0.0, 1e-3, "-", src, Check::at_most});
     // 1e-3: the case's requirement (Project Chrono's contact tests use the same).
     res.add({tag + ": restitution (damping off)", r.restitution, 1.0, 1e-3, "-", "energy conservation", Check::absolute});
+  };
+  for (bool wall : {false, true}) {
+    const std::string tag = wall ? "disc-wall" : "disc-disc";
+    const Law law = law_of(wall);
+    const double dmax = std::pow(5 * law.m_eff * v0 * v0 / (4 * law.K), 0.4), tc = tc_const * dmax / v0;
+    const Impact r = run_impact(wall, v0, 0.0, tc / 200, true);
+    const double Fmax = law.K * std::pow(dmax, 1.5);
+    add_undamped_impact(tag, r, dmax, tc, Fmax);
     res.add({tag + ": max |E - E0|/E0 during impact", r.energy_drift, 0.0, 1e-3, "-",
              "leapfrog: bounded O((dt/t_c)^2) energy error", Check::at_most});
     res.add({tag + ": (E_end - E0)/E0 after impact", r.energy_final, NAN, 0, "-", "", Check::info});
@@ -284,11 +288,7 @@ int main(int argc, char** argv) {
     const double dmax = std::pow(5 * law.m_eff * v0 * v0 / (4 * law.K), 0.4), tc = tc_const * dmax / v0;
     const Impact r = run_impact(wall, v0, 0.0, tc / 200, false, "surface");
     const double Fmax = law.K * std::pow(dmax, 1.5);
-    res.add({tag + ": max |F - K delta^1.5| / F_max", r.max_law_error / Fmax, 0.0, 1e-9, "-",
-             "eq. 19-20 with the 2D convention", Check::at_most});
-    res.add({tag + ": delta_max rel. error", std::abs(r.delta_max - dmax) / dmax, 0.0, 1e-3, "-", src, Check::at_most});
-    res.add({tag + ": t_c rel. error", std::abs(r.t_c - tc) / tc, 0.0, 1e-3, "-", src, Check::at_most});
-    res.add({tag + ": restitution (damping off)", r.restitution, 1.0, 1e-3, "-", "energy conservation", Check::absolute});
+    add_undamped_impact(tag, r, dmax, tc, Fmax);
     std::printf("  %s: delta_max %.6e (exact %.6e), t_c %.6e (exact %.6e), e %.7f, law err %.2e\n", tag.c_str(),
                 r.delta_max, dmax, r.t_c, tc, r.restitution, r.max_law_error / Fmax);
     review_add("surface", std::abs(r.delta_max - dmax) / dmax, std::abs(r.t_c - tc) / tc, r.restitution);
