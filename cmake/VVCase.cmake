@@ -51,6 +51,17 @@ function(vv_add_case name)
   set_tests_properties(${name}.check PROPERTIES LABELS "${labels}" FIXTURES_REQUIRED ${name}_results)
 endfunction()
 
+# vv_add_case_dirs(): every folder below the calling CMakeLists.txt that holds a CMakeLists.txt is
+# a case (verification/, validation/), so adding a case needs no edit of its parent.
+function(vv_add_case_dirs)
+  file(GLOB case_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+  foreach(d IN LISTS case_dirs)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
+      add_subdirectory(${d})
+    endif()
+  endforeach()
+endfunction()
+
 # vv_add_unit(<target> <sources...> [LABELS extra...]): a GoogleTest executable, labelled unit +
 # quick (+ the extra labels).
 function(vv_add_unit target)

@@ -2,12 +2,7 @@ add_executable(vv_check common/check_results.cpp)
 target_link_libraries(vv_check PRIVATE vv_reportlib nlohmann_json::nlohmann_json vv_warnings)  # the audit rule
 
 # Every case folder with a CMakeLists.txt is a case; adding one needs no edit here.
-file(GLOB case_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(d IN LISTS case_dirs)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
-    add_subdirectory(${d})
-  endif()
-endforeach()
+vv_add_case_dirs()
 # vv_check's own behaviour on a known deviation (check_data/): at its accepted value it passes; moved
 # beyond the audit's tolerance (0.15 -> 0.66, a Coulomb cap x1.1 did that to the sliding block's
 # distance error) it fails.
