@@ -146,7 +146,7 @@ void RigidBodiesEffect::begin_step(const State& s) {
   for (std::size_t i = 0; i < active_.size(); ++i) active_[i] = s.rigid.bodies[i].moving(s.t);
 }
 
-void RigidBodiesEffect::kick_bodies(State& s, double half_dt, bool fast_forces) {
+void RigidBodiesEffect::kick_bodies(State& s, double half_dt, bool fast_forces, bool place) {
   auto& bodies = s.rigid.bodies;
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     if (!active_[i]) continue;
@@ -155,12 +155,11 @@ void RigidBodiesEffect::kick_bodies(State& s, double half_dt, bool fast_forces) 
       // Set, not integrated: the velocity of the drift that follows this kick.
       b.vel = b.motion.velocity_at(s.t);
       b.omega = 0;
-      place_particles(s.rigid, i);
-      continue;
+    } else {
+      b.vel += (half_dt / b.mass) * (fast_forces ? b.force_fast : b.force);          // eqs 14, 16
+      b.omega += (half_dt / b.inertia) * (fast_forces ? b.torque_fast : b.torque);  // eqs 15, 17
     }
-    b.vel += (half_dt / b.mass) * (fast_forces ? b.force_fast : b.force);          // eqs 14, 16
-    b.omega += (half_dt / b.inertia) * (fast_forces ? b.torque_fast : b.torque);  // eqs 15, 17
-    place_particles(s.rigid, i);
+    if (place) place_particles(s.rigid, i);
   }
 }
 

@@ -208,12 +208,12 @@ void Simulation::step() {
     state_.dt = h;
     for (int k = 0; k < m; ++k) {
       timed("rigid_bodies", [&] {
-        rigid_->kick_bodies(state_, 0.5 * h, true);
+        rigid_->kick_bodies(state_, 0.5 * h, true, false);
         rigid_->move_bodies(state_, h);
       });
       state_.t = t0 + (k + 1) * h;
       compute_fast_forces();
-      timed("rigid_bodies", [&] { rigid_->kick_bodies(state_, 0.5 * h, true); });
+      timed("rigid_bodies", [&] { rigid_->kick_bodies(state_, 0.5 * h, true, k + 1 == m); });
     }
     state_.dt = dt;
     state_.t = t0;
