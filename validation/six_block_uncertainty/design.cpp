@@ -2,6 +2,9 @@
 
 #include <gsl/gsl_rng.h>
 
+#include <cstdio>
+#include <cstdlib>
+
 #include <memory>
 #include <numeric>
 
@@ -50,6 +53,16 @@ std::vector<std::array<double, kInputs>> latin_hypercube(int n, unsigned long se
     }
   }
   return x;
+}
+
+int sample_points(const sph::CaseResults& res, int argc, char** argv, const char* program) {
+  const std::vector<double> v =
+      res.option_values(argc, argv, "--points", {1.0, static_cast<double>(kMaxSamples), false, false}, true);
+  if (v.size() > 1) {
+    std::fprintf(stderr, "%s: give --points at most once, an integer in [1, %d]\n", program, kMaxSamples);
+    std::exit(2);
+  }
+  return v.empty() ? kSamples : static_cast<int>(v.front());
 }
 
 }  // namespace wall

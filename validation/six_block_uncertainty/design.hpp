@@ -3,6 +3,8 @@
 // the paper's measured inputs over the ranges of data/six_block/README.md ("Input ranges").
 #include "wall_model.hpp"
 
+#include "io/results.hpp"
+
 #include <array>
 #include <string>
 #include <vector>
@@ -20,6 +22,12 @@ constexpr unsigned long kSeed = 20240605;  // fixed: the design is part of the c
 // sample and gather programs take another with --points N, the same N for every point and the gather.
 constexpr int kSamples = SIX_BLOCK_SAMPLES;
 constexpr int kMaxSamples = 10000;  // a bound for --points, far above any affordable study
+// Each point's simulated end time: 6 s after the release (sample.cpp; --end shortens it).
+constexpr double kEndTime = 6.1;
+
+// --points N of the sample and the gather (default kSamples): given more than once, or not an
+// integer in [1, kMaxSamples], it ends the program with status 2 and a message naming `program`.
+int sample_points(const sph::CaseResults& res, int argc, char** argv, const char* program);
 
 // In the order of as_vector / with_values: mu block-block, mu block-base, mu block-soil,
 // friction angle (deg), unit weight (N/m^3), Young's modulus (Pa).

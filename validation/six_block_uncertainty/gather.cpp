@@ -14,7 +14,6 @@
 #include <gsl/gsl_multifit.h>
 #include <gsl/gsl_statistics_double.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -59,13 +58,7 @@ int main(int argc, char** argv) {
                   "Propagate the stated input ranges of the six-block wall through the coarse model by a Latin "
                   "hypercube and compare the run-out with the experiment by ASME V&V 20: |E| against u_val.");
   // --points N: the sample's size, the N each point was run with (default wall::kSamples).
-  const std::vector<double> points_opt =
-      res.option_values(argc, argv, "--points", {1.0, static_cast<double>(wall::kMaxSamples), false, false}, true);
-  if (points_opt.size() > 1) {
-    std::fprintf(stderr, "six_block_uncertainty: give --points at most once, an integer in [1, %d]\n", wall::kMaxSamples);
-    return 2;
-  }
-  const int points = points_opt.empty() ? wall::kSamples : static_cast<int>(points_opt.front());
+  const int points = wall::sample_points(res, argc, argv, "six_block_uncertainty");
   const std::string src = "ASME V&V 20-2009 (README)";
   // The design itself: a Latin hypercube has exactly one point in each of the n strata of every input.
   {
@@ -88,7 +81,7 @@ int main(int argc, char** argv) {
   double sample_wall = 0;
   int missing = 0, failed = 0, other_design = 0;
   std::vector<int> creeping;
-  double shortened = 0;  // s by which some point's window was cut (--end): a rehearsal
+  bool shortened = false;  // some point's window was cut by --end: a rehearsal
   std::ofstream tab(res.file("samples.csv"));
   tab << "sample";
   for (const auto& r : wall::ranges()) tab << ',' << r.name;
@@ -102,8 +95,7 @@ int main(int argc, char** argv) {
     // A point of another design (another N or seed: a stale file in a shared results folder) is
     // not a point of this sample.
     if (s.at("of").get<int>() != points || s.at("seed").get<unsigned long>() != wall::kSeed) { ++other_design; continue; }
-    if (s.contains("end_time_s") && s.at("end_time_s").get<double>() < 6.1)
-      shortened = std::max(shortened, 6.1 - s.at("end_time_s").get<double>());
+    if (s.contains("end_time_s") && s.at("end_time_s").get<double>() < wall::kEndTime) shortened = true;
     if (!s.at("completed").get<bool>()) { ++failed; continue; }
     // A wall still creeping at the end time (the surface contact's standing wall, README) enters
     // with its position then: a lower bound of a run-out that grows by ~0.25 mm/s, far below u_input.
@@ -128,7 +120,7 @@ int main(int argc, char** argv) {
   if (other_design)
     res.note(std::to_string(other_design) + " sample result file(s) from another design (not " + std::to_string(points) +
              " points, seed " + std::to_string(wall::kSeed) + "): left out");
-  if (shortened > 0) res.note("some points ran a window shortened by --end (a rehearsal): their run-outs are not final");
+  if (shortened) res.note("some points ran a window shortened by --end (a rehearsal): their run-outs are not final");
   if (failed) res.note(std::to_string(failed) + " sample(s) stopped by a guard: left out");
   if (!creeping.empty()) {
     std::string list;

@@ -17,13 +17,7 @@ int main(int argc, char** argv) {
                   "One Latin-hypercube point of the six-block input-uncertainty study: the coarse model shall run to "
                   "rest without a guard stop; its run-out is gathered by six_block_uncertainty.");
   // --points N: the design's size (default wall::kSamples); the gather must be given the same N.
-  const std::vector<double> points_opt =
-      res.option_values(argc, argv, "--points", {1.0, static_cast<double>(wall::kMaxSamples), false, false}, true);
-  if (points_opt.size() > 1) {
-    std::fprintf(stderr, "six_block_sample: give --points at most once, an integer in [1, %d]\n", wall::kMaxSamples);
-    return 2;
-  }
-  const int points = points_opt.empty() ? wall::kSamples : static_cast<int>(points_opt.front());
+  const int points = wall::sample_points(res, argc, argv, "six_block_sample");
   const std::vector<double> sample =
       res.option_values(argc, argv, "--sample", {0.0, static_cast<double>(points), false, true}, true);
   if (sample.size() != 1) {
@@ -32,14 +26,14 @@ int main(int argc, char** argv) {
   }
   // --end T: simulated end time in s (default 6.1: 6 s after the release). A shorter window is a
   // cheap rehearsal of the study's plumbing (its run-outs are not final), never its result.
-  const std::vector<double> end_opt = res.option_values(argc, argv, "--end", {0.0, 6.1, true, false});
+  const std::vector<double> end_opt = res.option_values(argc, argv, "--end", {0.0, wall::kEndTime, true, false});
   const auto index = static_cast<std::size_t>(sample.front());
   const std::string contact = option_text(argc, argv, "--contact", {"particles", "surface"}, "");  // "": the scene's
   const auto point = wall::latin_hypercube(points, wall::kSeed)[index];
   // A point with weaker inputs can move the wall for longer than the nominal 2 s window (point 6 of
   // this design was still moving at 2.1 s with its wall 2.7 cm further out): 6 s after the release.
   wall::Options options;
-  options.end_time = end_opt.empty() ? 6.1 : end_opt.back();
+  options.end_time = end_opt.empty() ? wall::kEndTime : end_opt.back();
   if (!end_opt.empty()) res.note("--end " + std::to_string(options.end_time) + " s: a shortened window, not the study's result");
   options.contact_model = contact;
   const wall::Result r = wall::run(std::string(SPH_DATA_DIR) + "/scenes/six_block_collapse_coarse.toml",

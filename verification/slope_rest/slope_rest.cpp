@@ -23,12 +23,12 @@ constexpr double kCrest = 0.10;      // m, the flat top's width behind the crest
 constexpr double kWindow0 = 2.0;     // s, the creep window [kWindow0, end]
 constexpr double kEnd = 3.0;         // s
 constexpr double kRestBound = 1e-6;  // m over the window (README: tolerance)
-constexpr double kPhi = 19.8;        // deg, the ground's friction angle (slope_rest.toml)
 
 double rad(double deg) { return deg * std::numbers::pi / 180.0; }
 
 struct Slope {
   double angle = 0, dx = 0, cfl = 0;
+  double phi = 0;                   // rad, the soil's friction angle (from the scene)
   RecordedRun run;
   double largest = NAN, p99 = NAN;  // displacement over the window, m
   double at_x = NAN, at_y = NAN;    // where the fastest particle ends
@@ -54,6 +54,7 @@ Slope run(const std::string& path, double angle, double dx, double cfl) {
                                                 toml::array{kCrest, kHeight}, toml::array{0.0, kHeight}});
   (*t)["time"].as_table()->insert_or_assign("cfl", cfl);
   const Scene scene = parse_scene(t, path);
+  r.phi = scene.materials[static_cast<std::size_t>(scene.soil.front().material)].friction_angle;
   Simulation sim(scene);
   std::vector<Vec2> x0;
   RunOptions opt;
@@ -103,7 +104,8 @@ int main(int argc, char** argv) {
   }
   // Limit angles: tan(phi) for an associated material; Drescher & Detournay (1993) for psi = 0:
   // tan(phi*) = sin(phi) cos(psi) / (1 - sin(phi) sin(psi)) = sin(phi).
-  const double phi_star = std::atan(std::sin(rad(kPhi))) * 180.0 / std::numbers::pi;
+  const double phi = slopes.front().phi;
+  const double phi_star = std::atan(std::sin(phi)) * 180.0 / std::numbers::pi;
   const std::string src = "README (requirement): a slope below its limit angle stops";
   for (const Slope& s : slopes) {
     const std::string p = tag(s) + ": ";
@@ -120,7 +122,7 @@ int main(int argc, char** argv) {
   res.extra()["hazard"] = "a granular slope below its limit angle creeps instead of coming to rest";
   res.extra()["bound"] = "every particle moves less than 1e-6 m over 2-3 s";
   res.effects(slopes.back().run.effects, slopes.back().run.seconds);
-  res.extra()["parameters"] = {{"height_m", kHeight}, {"friction_angle_deg", kPhi}, {"limit_angle_psi0_deg", phi_star},
+  res.extra()["parameters"] = {{"height_m", kHeight}, {"friction_angle_deg", phi * 180.0 / std::numbers::pi}, {"limit_angle_psi0_deg", phi_star},
                                {"window_s", {kWindow0, kEnd}}, {"scene", "verification/slope_rest/slope_rest.toml"}};
   return res.write();
 }
