@@ -79,6 +79,7 @@ OutlinePoint nearest_on_outline(const std::vector<Vec2>& p, const Vec2& q) {
   const std::size_t n = p.size();
   OutlinePoint best;
   double best_d2 = std::numeric_limits<double>::infinity();
+  std::size_t edge = 0;
   bool inside = true;
   for (std::size_t k = 0; k < n; ++k) {
     const Vec2& a = p[k];
@@ -89,9 +90,13 @@ OutlinePoint nearest_on_outline(const std::vector<Vec2>& p, const Vec2& q) {
     if (const double d2 = (q - c).squaredNorm(); d2 < best_d2) {
       best_d2 = d2;
       best.point = c;
-      best.normal = Vec2(e.y(), -e.x()).normalized();  // outward for counter-clockwise
+      edge = k;
     }
   }
+  // The normal of the nearest edge only: normalising every closer edge on the way costs a square
+  // root each and gives the same bits for the one kept.
+  const Vec2 e = p[(edge + 1) % n] - p[edge];
+  best.normal = Vec2(e.y(), -e.x()).normalized();  // outward for counter-clockwise
   const double d = std::sqrt(best_d2);
   if (inside) {
     best.distance = -d;
@@ -100,6 +105,17 @@ OutlinePoint nearest_on_outline(const std::vector<Vec2>& p, const Vec2& q) {
     if (d > 0) best.normal = (q - best.point) / d;  // a vertex's normal where the nearest feature is one
   }
   return best;
+}
+
+OutlineBox outline_box(const std::vector<Vec2>& p) {
+  OutlineBox b;
+  b.lo = b.hi = p.front();
+  for (const auto& v : p) {
+    b.lo = b.lo.cwiseMin(v);
+    b.hi = b.hi.cwiseMax(v);
+  }
+  b.size = std::max(b.lo.cwiseAbs().maxCoeff(), b.hi.cwiseAbs().maxCoeff());
+  return b;
 }
 
 double outline_cover(const std::vector<Vec2>& p, const std::vector<Vec2>& points) {

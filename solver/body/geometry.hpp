@@ -3,6 +3,7 @@
 // thickness from its shape and density (not from its particles), and its boundary particles.
 #include "core/particles.hpp"
 
+#include <algorithm>
 #include <vector>
 
 namespace sph {
@@ -37,6 +38,25 @@ struct OutlinePoint {
   Vec2 point = Vec2::Zero(), normal = Vec2::Zero();
 };
 OutlinePoint nearest_on_outline(const std::vector<Vec2>& polygon, const Vec2& q);
+// The outline's axis-aligned bounding box (same frame), for skipping outline queries that cannot
+// find a contact: most candidates of a contact come from the neighbour list's radius, far beyond
+// the contact's reach.
+struct OutlineBox {
+  Vec2 lo = Vec2::Zero(), hi = Vec2::Zero();
+  double size = 0;  // the largest |coordinate| of the box: the scale of the round-off below
+};
+OutlineBox outline_box(const std::vector<Vec2>& polygon);
+// True only when q is farther than reach from every point of the box, hence of the outline, by a
+// margin (1e-9 of the reach and the box's size) far above the round-off of either distance (a few
+// 1e-16 of them): nearest_on_outline would then find a distance of at least reach as well, so a
+// contact that skips the query where this holds computes the same overlaps, bit for bit.
+// Inline: it runs for every candidate of every sub-step.
+inline bool out_of_reach(const OutlineBox& box, const Vec2& q, double reach) {
+  const double dx = std::max({box.lo.x() - q.x(), 0.0, q.x() - box.hi.x()});
+  const double dy = std::max({box.lo.y() - q.y(), 0.0, q.y() - box.hi.y()});
+  const double r = reach + 1e-9 * (reach + box.size);
+  return dx * dx + dy * dy > r * r;
+}
 // The largest distance from a point of the outline to the nearest of the points (a body's
 // boundary particles): a particle within r of the outline is within r + this of one of them.
 double outline_cover(const std::vector<Vec2>& polygon, const std::vector<Vec2>& points);

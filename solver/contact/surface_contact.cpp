@@ -22,12 +22,14 @@ void SurfaceContact::initialise(State& s) {
   const auto& bodies = s.rigid.bodies;
   if (bodies.empty()) throw InputError("effect '" + name() + "' found no bodies: list 'rigid_bodies' before it in effects");
   cover_.assign(bodies.size(), 0.0);
+  box_.assign(bodies.size(), OutlineBox{});
   for (std::size_t b = 0; b < bodies.size(); ++b)
     if (bodies[b].disc_radius == 0) {
       const auto& P = s.rigid.particles;
       const std::vector<Vec2> local(P.local.begin() + static_cast<std::ptrdiff_t>(bodies[b].first),
                                     P.local.begin() + static_cast<std::ptrdiff_t>(bodies[b].first + bodies[b].count));
       cover_[b] = outline_cover(bodies[b].outline, local);
+      box_[b] = outline_box(bodies[b].outline);
     }
   // A particle of side `src` against body b's outline: the law and the search radius it needs.
   auto add = [&](const ContactSide& src, std::size_t b) {
@@ -171,7 +173,15 @@ void SurfaceContact::forces(State& s) {
     } else {
       const double co = rotation_[c.body].first, sn = rotation_[c.body].second;
       const Vec2 d = x - B.com;
-      const OutlinePoint o = nearest_on_outline(B.outline, Vec2(co * d.x() + sn * d.y(), -sn * d.x() + co * d.y()));
+      const Vec2 q(co * d.x() + sn * d.y(), -sn * d.x() + co * d.y());  // body frame
+      if (out_of_reach(box_[c.body], q, c.law.reach)) {
+        // Apart, known without the outline query: most candidates (from the neighbour list's
+        // radius, far beyond the reach) are.
+        t.delta = 0;
+        c.shear.setZero();
+        continue;
+      }
+      const OutlinePoint o = nearest_on_outline(B.outline, q);
       t.delta = c.law.reach - o.distance;
       if (t.delta > 0 && o.distance < 0)
         through(s, soil ? "soil particle " + std::to_string(s.soil.id[c.particle])

@@ -19,9 +19,12 @@
 // no spurious moment between them. Candidates (a particle and a body) come from the shared
 // neighbour list, whose radius covers the disc's radius plus the largest gap between the outline
 // and the body's own particles (body/geometry.hpp: outline_cover); they are kept with the list
-// and carry their tangential springs.
+// and carry their tangential springs. That radius is the soil kernel's and the list's skin, far
+// beyond a contact's reach, so most candidates are apart: a particle beyond the reach of the
+// outline's bounding box skips the nearest-point query (body/geometry.hpp: out_of_reach, exact).
 #include "contact/body_dashpots.hpp"
 #include "contact/contact_setup.hpp"
+#include "body/geometry.hpp"
 #include "state/effect.hpp"
 
 #include <cstdint>
@@ -67,6 +70,7 @@ class SurfaceContact : public Effect {
 
   ContactSetup setup_;
   std::vector<double> cover_;    // per body: outline_cover of its particles
+  std::vector<OutlineBox> box_;  // per body: its outline's box (body frame), to skip candidates out of reach
   std::vector<PairLaw> laws_;    // every kind of pair that can occur (stable step, search radius)
   double radius_ = 0;
   std::vector<Candidate> candidates_;

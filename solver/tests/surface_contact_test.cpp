@@ -9,9 +9,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <random>
 #include <string>
 
 using namespace sph;
@@ -58,6 +61,124 @@ TEST(Outline, InsideIsNegativeWithTheNearestEdgesNormal) {
 TEST(Outline, CoverIsTheLargestGapToTheParticles) {
   // Particles at the four corners only: the mid-edge points are 1 from the nearest.
   EXPECT_NEAR(outline_cover(kSquare, kSquare), 1.0, 1e-12);
+}
+
+namespace {
+
+// nearest_on_outline as it was before it normalised only the nearest edge: the reference it must
+// match bit for bit.
+OutlinePoint nearest_every_edge(const std::vector<Vec2>& p, const Vec2& q) {
+  OutlinePoint best;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  bool inside = true;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const Vec2 e = p[(k + 1) % p.size()] - p[k], r = q - p[k];
+    if (e.x() * r.y() - e.y() * r.x() <= 0.0) inside = false;
+    const Vec2 c = p[k] + std::clamp(r.dot(e) / e.squaredNorm(), 0.0, 1.0) * e;
+    if (const double d2 = (q - c).squaredNorm(); d2 < best_d2) {
+      best_d2 = d2;
+      best.point = c;
+      best.normal = Vec2(e.y(), -e.x()).normalized();
+    }
+  }
+  best.distance = inside ? -std::sqrt(best_d2) : std::sqrt(best_d2);
+  if (!inside && best.distance > 0) best.normal = (q - best.point) / best.distance;
+  return best;
+}
+
+// Convex outlines: squares (ties on their diagonals), rotated rectangles and random convex
+// polygons (points of an ellipse in angular order), with query points at random, on the vertices,
+// at mid-edges and on the diagonals, inside and out.
+struct OutlineCase {
+  std::vector<Vec2> polygon;
+  std::vector<Vec2> points;
+};
+std::vector<OutlineCase> outline_cases() {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<OutlineCase> cases;
+  for (int n = 0; n < 200; ++n) {
+    OutlineCase c;
+    if (n == 0) {
+      c.polygon = kSquare;
+    } else if (n % 2) {  // a rectangle 3.2 x 2.5 cm at an angle, as the walls' blocks
+      const double a = 3.14159 * u(rng), co = std::cos(a), sn = std::sin(a);
+      for (const Vec2& v : std::vector<Vec2>{{-0.016, -0.0125}, {0.016, -0.0125}, {0.016, 0.0125}, {-0.016, 0.0125}})
+        c.polygon.emplace_back(co * v.x() - sn * v.y(), sn * v.x() + co * v.y());
+    } else {
+      std::vector<double> angles(3 + rng() % 6);
+      for (double& a : angles) a = 3.14159 * u(rng);
+      std::sort(angles.begin(), angles.end());
+      const double rx = 1.0 + 0.5 * u(rng), ry = 1.0 + 0.5 * u(rng);
+      for (const double a : angles) c.polygon.emplace_back(rx * std::cos(a), ry * std::sin(a));
+      if (!convex_ccw(c.polygon)) continue;
+    }
+    const double scale = std::max(c.polygon[0].norm(), c.polygon[1].norm());
+    for (std::size_t k = 0; k < c.polygon.size(); ++k) {
+      const Vec2& a = c.polygon[k];
+      const Vec2& b = c.polygon[(k + 1) % c.polygon.size()];
+      c.points.push_back(a);
+      c.points.push_back(0.5 * (a + b));
+      c.points.push_back(0.5 * a);   // on a diagonal of a square: two edges equally near
+      c.points.push_back(1.5 * a);   // beyond a vertex
+    }
+    for (int i = 0; i < 200; ++i) c.points.emplace_back(2.0 * scale * u(rng), 2.0 * scale * u(rng));
+    cases.push_back(c);
+  }
+  return cases;
+}
+
+}  // namespace
+
+TEST(Outline, NearestPointIsBitIdenticalToTheQueryOverEveryEdge) {
+  std::size_t n = 0;
+  for (const OutlineCase& c : outline_cases())
+    for (const Vec2& q : c.points) {
+      const OutlinePoint a = nearest_on_outline(c.polygon, q), b = nearest_every_edge(c.polygon, q);
+      ASSERT_EQ(a.distance, b.distance);
+      ASSERT_EQ(a.point, b.point);
+      ASSERT_EQ(a.normal, b.normal);
+      ++n;
+    }
+  EXPECT_GT(n, 20000u);
+}
+
+// The skip of a surface contact: a point out_of_reach is at least the reach from the outline as
+// nearest_on_outline computes it, so skipping never drops a contact, also for points a hair inside
+// or outside the reach of an edge or a vertex; points beyond the box by more than the margin are
+// skipped, points at the reach exactly are not.
+TEST(Outline, OutOfReachOfTheBoxIsOutOfReachOfTheOutline) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::size_t skipped = 0, kept = 0;
+  for (const OutlineCase& c : outline_cases()) {
+    const OutlineBox box = outline_box(c.polygon);
+    for (const double reach : {1e-3 * box.size, 0.1 * box.size, u(rng) * box.size}) {
+      std::vector<Vec2> points = c.points;
+      for (std::size_t k = 0; k < c.polygon.size(); ++k) {
+        const Vec2& a = c.polygon[k];
+        const Vec2 e = c.polygon[(k + 1) % c.polygon.size()] - a, n = Vec2(e.y(), -e.x()).normalized();
+        for (const double f : {1 - 1e-12, 1 + 1e-12}) {
+          points.push_back(a + 0.5 * e + f * reach * n);
+          points.push_back(a + f * reach * n);
+        }
+      }
+      for (const Vec2& q : points) {
+        if (out_of_reach(box, q, reach)) {
+          ++skipped;
+          ASSERT_GE(nearest_on_outline(c.polygon, q).distance, reach);
+        } else {
+          ++kept;
+        }
+      }
+    }
+    const double reach = 0.05 * box.size;
+    EXPECT_FALSE(out_of_reach(box, {box.hi.x() + reach, box.lo.y()}, reach));
+    EXPECT_TRUE(out_of_reach(box, {box.hi.x() + reach * (1 + 1e-6), box.lo.y()}, reach));
+    EXPECT_FALSE(out_of_reach(box, 0.5 * (box.lo + box.hi), reach));
+  }
+  EXPECT_GT(skipped, 1000u);
+  EXPECT_GT(kept, 1000u);
 }
 
 TEST(Outline, PenetrationDepthBySeparatingAxes) {
