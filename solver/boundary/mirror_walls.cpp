@@ -150,6 +150,44 @@ void MirrorWalls::build(State& st, bool positions) {
   }
 }
 
+double MirrorWalls::push(double d) const {
+  if (d >= r0_) return 0.0;
+  const double q = (r0_ - d) / r0_;
+  return stiffness_ * q * q;
+}
+
+// Coulomb friction of the fixed walls as an impulse on the kicked velocity: the wall adds what the
+// images' shear leaves short of stopping the particle's tangential motion, up to mu N half_dt. A
+// particle whose load the Coulomb limit can carry thus ends every half kick at rest along the wall
+// (static friction holds a steady load); one whose load exceeds it slides against mu N (kinetic).
+// Applied as a force that stops at most the velocity already there (the former cap |v_t| / dt), the
+// friction could only remove motion, never balance the load: a particle under a steady tangential
+// load a_t crept at about a_t dt, and a slope held by the base crept in proportion to the step.
+void MirrorWalls::kick(State& st, double half_dt) {
+  const std::size_t n = st.soil.size();
+  const double reach = st.kernel->support();
+#pragma omp parallel for schedule(static) if(n >= kMinParallel)
+  for (std::size_t a = 0; a < n; ++a) {
+    const double mu = friction_[static_cast<std::size_t>(st.soil.material[a])];
+    if (mu <= 0.0) continue;
+    for (std::size_t k = 0; k < walls_.size(); ++k) {
+      if (walls_[k].free_slip) continue;
+      const double d = (st.soil.x[a] - walls_[k].point).dot(walls_[k].normal);
+      if (d >= reach || d < 0.0) continue;
+      const Vec2& nw = walls_[k].normal;
+      Vec2& v = st.soil.v[a];
+      const Vec2 vt = v - v.dot(nw) * nw;
+      const double speed = vt.norm();
+      if (speed <= 0.0) continue;
+      const Reaction r = image_reaction(st, a, k);
+      const Vec2 dir = vt / speed;
+      const double given = std::max(0.0, -r.tangential.dot(dir));  // what the images' shear resists already
+      const double room = (mu * (std::max(0.0, r.normal) + push(d)) - given) * half_dt;
+      if (room > 0.0) v -= std::min(speed, room) * dir;
+    }
+  }
+}
+
 void MirrorWalls::after_kick(State& s) { build(s, false); }
 
 // The images' sources are in State (saved with it); the walls each was reflected across are ours.
@@ -209,26 +247,7 @@ void MirrorWalls::forces(State& st) {
         crossed = std::min(crossed, a);
         continue;
       }
-      const Vec2& nw = walls_[k].normal;
-      double an = 0;
-      if (d < r0_) {
-        const double q = (r0_ - d) / r0_;
-        an = stiffness_ * q * q;
-        st.soil.a[a] += an * nw;
-      }
-      const double mu = friction_[static_cast<std::size_t>(st.soil.material[a])];
-      if (walls_[k].free_slip || mu <= 0.0) continue;
-      const Vec2 vt = st.soil.v[a] - st.soil.v[a].dot(nw) * nw;
-      const double speed = vt.norm();
-      if (speed <= 0.0) continue;
-      // Coulomb on the whole normal reaction of the wall (images and push), less the resistance the
-      // images' shear already gives; capped so that the wall's total stops the sliding within the
-      // step but never reverses it.
-      const Reaction r = image_reaction(st, a, k);
-      const Vec2 dir = vt / speed;
-      const double given = -r.tangential.dot(dir);
-      const double want = std::min(mu * (std::max(0.0, r.normal) + an), speed / st.dt);
-      if (want > given) st.soil.a[a] -= (want - std::max(0.0, given)) * dir;
+      st.soil.a[a] += push(d) * walls_[k].normal;
     }
   if (crossed == n) return;
   for (std::size_t k = 0; k < walls_.size(); ++k)

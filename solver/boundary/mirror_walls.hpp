@@ -31,8 +31,9 @@
 // bounds by the particle's pressure, not by the wall's normal stress: a lone grain on a fixed base
 // slid with an apparent friction of 0.2 instead of tan(19.8 deg) = 0.36 (solver/tests/
 // fixed_base_test.cpp), since the push carried only ~1 % of its weight. So the wall adds what the
-// images' shear leaves short of tan(phi) N, capped so that it stops the sliding within a step and
-// never reverses it (phi = 0 for elastic soil). A free-slip wall is frictionless. A particle found
+// images' shear leaves short of tan(phi) N, as an impulse on each half kick that stops the particle
+// along the wall when the limit allows and never reverses it (phi = 0 for elastic soil): static
+// friction holds a steady load without creep. A free-slip wall is frictionless. A particle found
 // behind a wall still stops the run.
 #include "state/effect.hpp"
 #include "scene/scene.hpp"
@@ -48,6 +49,7 @@ class MirrorWalls : public Effect {
   explicit MirrorWalls(const Scene& scene);
   std::string name() const override { return "boundary.walls"; }
   void initialise(State& s) override;  // every soil particle must start in front of every wall
+  void kick(State& s, double half_dt) override;  // Coulomb friction of the fixed walls
   void after_kick(State& s) override;  // images take the half-step velocities
   void prepare(State& s) override;     // images of the new positions and stresses
   void forces(State& s) override;      // no-penetration force; a particle behind a wall stops the run
@@ -60,6 +62,7 @@ class MirrorWalls : public Effect {
   struct Reaction { double normal; Vec2 tangential; };  // per unit mass, normal along the wall normal
   Reaction image_reaction(const State& s, std::size_t a, std::size_t wall) const;
   void build(State& s, bool positions);
+  double push(double d) const;  // no-penetration acceleration at distance d from a wall (m/s^2)
   std::vector<Image> walls_;
   std::vector<std::string> names_;
   std::string file_;

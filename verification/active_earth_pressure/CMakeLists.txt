@@ -3,18 +3,13 @@ target_link_libraries(case_active_earth_pressure PRIVATE sphcore vv_warnings)
 # Known deviations (README "Verdict"), red in the report: the particle contact drags a frictionless
 # wall down (apparent delta 13.8 deg), which lowers the smooth wall's thrust to 0.30 H; the stepped
 # face receives 26-29 % more thrust than its limit-equilibrium idealisation with both models (the
-# cause is not yet measured: README). Quick tier only (the full tier has no half-speed runs): on the
-# no-slip base the rough wall's thrust changes by 1.5-1.8 % when the speed is halved, against 1 %,
-# since the fixed wall's images stopped feeding a spurious volumetric strain rate into the base rows
-# (README "Half speed").
+# cause is not yet measured: README).
 function(earth_pressure_deviations level out)
   set(${out} "height of application / H [smooth, particles, ${level}]"
              "active thrust, horizontal [stepped face, rough, particles, ${level}]"
              "active thrust, horizontal [stepped face, rough, surface, ${level}]" PARENT_SCOPE)
 endfunction()
 earth_pressure_deviations("0.5 cm" quick_deviations)
-list(APPEND quick_deviations "thrust change when the speed is halved [rough, particles, 0.5 cm]"
-     "thrust change when the speed is halved [rough, surface, 0.5 cm]")
 earth_pressure_deviations("0.25 cm" full_deviations)
 vv_add_case(active_earth_pressure COMMAND case_active_earth_pressure KIND verification TIER quick TIMEOUT 1800
             KNOWN_DEVIATIONS ${quick_deviations})

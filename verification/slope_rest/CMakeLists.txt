@@ -2,14 +2,6 @@ add_executable(case_slope_rest slope_rest.cpp)
 target_link_libraries(case_slope_rest PRIVATE sphcore vv_warnings)
 target_compile_definitions(case_slope_rest PRIVATE SPH_CASE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 # Quick: the 12 and 16 deg faces at 5 mm (two ~1,100-particle runs, about a minute each). Full: the
-# 16 deg face's step and spacing study. Every creep metric is a known deviation (README).
-set(creep)
-foreach(p "12 deg, 5 mm, cfl 0.2" "16 deg, 5 mm, cfl 0.2")
-  list(APPEND creep "${p}: largest particle displacement over 2-3 s")
-endforeach()
-vv_add_case(slope_rest COMMAND case_slope_rest KIND stability TIER quick TIMEOUT 900 KNOWN_DEVIATIONS ${creep})
-set(creep_full ${creep})
-foreach(p "16 deg, 5 mm, cfl 0.05" "16 deg, 5 mm, cfl 0.1" "16 deg, 5 mm, cfl 0.4" "16 deg, 2.5 mm, cfl 0.2")
-  list(APPEND creep_full "${p}: largest particle displacement over 2-3 s")
-endforeach()
-vv_add_case(slope_rest_full COMMAND case_slope_rest KIND stability TIER full TIMEOUT 3600 KNOWN_DEVIATIONS ${creep_full})
+# 16 deg face's step and spacing study.
+vv_add_case(slope_rest COMMAND case_slope_rest KIND stability TIER quick TIMEOUT 900)
+vv_add_case(slope_rest_full COMMAND case_slope_rest KIND stability TIER full TIMEOUT 3600)

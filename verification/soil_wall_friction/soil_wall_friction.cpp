@@ -28,13 +28,15 @@ double radians(double deg) { return deg * std::numbers::pi / 180.0; }
 struct Slide {
   double travel = 0;   // m, centre of mass travel along x
   double t_stop = NAN;  // s, from when every |v| < kStopSpeed to the end
+  double late_travel = NAN;  // m, largest travel of any particle along the base after t_late
   double wall = 0;     // s
   std::vector<std::string> effects;
   nlohmann::json effect_seconds;
 };
 
 // A block thrown at v0 along x (v0 > 0) or released at rest (v0 = 0) and run for t_end.
-Slide slide(int rows, int cols, double phi_deg, double tilt_deg, double v0, double t_end, bool viscosity = true) {
+Slide slide(int rows, int cols, double phi_deg, double tilt_deg, double v0, double t_end, bool viscosity = true,
+            double t_late = INFINITY) {
   Simulation sim(parse_scene(fixed_base_scene(rows, cols, kDx, phi_deg, radians(tilt_deg), kG, viscosity),
                              "soil_wall_friction.toml"));
   State& st = sim.state();
@@ -43,12 +45,21 @@ Slide slide(int rows, int cols, double phi_deg, double tilt_deg, double v0, doub
   RunOptions opt;
   opt.progress = false;
   opt.end_time = t_end;
-  opt.probe = [&](const Simulation& s) { update_rest_time(s.state(), kStopSpeed, out.t_stop); };
+  std::vector<Vec2> x_late;
+  opt.probe = [&](const Simulation& s) {
+    update_rest_time(s.state(), kStopSpeed, out.t_stop);
+    if (x_late.empty() && s.state().t >= t_late) x_late = s.state().soil.x;
+  };
   out.wall = sim.run(opt)["wall_time_s"];
   out.effects = sim.effect_names();
   out.effect_seconds = sim.effect_seconds();
   for (std::size_t a = 0; a < st.soil.size(); ++a)
     out.travel += (st.soil.x[a].x() - st.soil.x0[a].x()) / static_cast<double>(st.soil.size());
+  if (!x_late.empty()) {
+    out.late_travel = 0;
+    for (std::size_t a = 0; a < st.soil.size(); ++a)
+      out.late_travel = std::max(out.late_travel, std::abs(st.soil.x[a].x() - x_late[a].x()));
+  }
   return out;
 }
 
@@ -100,6 +111,22 @@ int main(int argc, char** argv) {
     const double mu_app = std::tan(th) - 2 * r.travel / (T * T) / (kG * std::cos(th));
     res.add({std::string(s.name) + ": apparent friction / tan(phi)", mu_app / std::tan(radians(s.phi)), 1.0, 0, "-",
              coulomb, Check::info});
+  }
+  // A base inclined below phi, steeper than the images' own shear holds (apparent friction ~0.2,
+  // boundary/mirror_walls.hpp): the wall's Coulomb term must hold the grain released at rest, not
+  // let it creep. Judged over 0.1-0.3 s, after it has settled onto its image (a few ms). Bound 1e-8 m
+  // (1/200000 of the spacing) over 0.2 s: a friction that only removes the velocity already there
+  // lets the grain creep at about a_t dt, 1.3e-5 m over the window (README). (A layer's vertical end
+  // faces, cohesionless, slump whatever the base does; a slope held by the base is
+  // verification/slope_rest.)
+  const double held_bound = 1e-8;
+  struct Held { int rows, cols; double theta; const char* name; };
+  for (const Held h : {Held{1, 1, 15.0, "grain, 15 deg base"}}) {
+    const Slide r = slide(h.rows, h.cols, 19.8, h.theta, 0.0, 0.3, true, 0.1);
+    std::printf("  %s (phi 19.8, tan theta / tan phi %.2f): largest travel over 0.1-0.3 s %.3e m\n", h.name,
+                std::tan(radians(h.theta)) / std::tan(radians(19.8)), r.late_travel);
+    res.add({std::string(h.name) + ": largest travel over 0.1-0.3 s (held by static friction)", r.late_travel, NAN,
+             held_bound, "m", coulomb, Check::at_most});
   }
   res.extra()["parameters"] = {{"dx_m", kDx}, {"v0_m_per_s", kV0}, {"density", 2650.0}, {"E_Pa", 0.84e6},
                                {"nu", 0.3}, {"slope_time_s", T}};
