@@ -32,7 +32,9 @@ class CubicSpline {
     const double u = 2.0 - q, t = 0.5 * (u + std::abs(u));  // max(2 - q, 0), exactly
     const double inner = -3.0 + 2.25 * q;
     const double outer = -0.75 * t * t / (q + 1e-300);      // finite at q = 0, q itself for q > 1e-284
-    const double in = static_cast<double>(q < 1.0);
+    // 1 for q < 1, else 0 (q = 1 gives q - 1 = +0): (q < 1) as a double without a conversion GCC
+    // turns into a branch, so a loop over pairs vectorises.
+    const double in = 0.5 * (1.0 - std::copysign(1.0, q - 1.0));
     return sigma_ * inv_h_ * inv_h_ * (in * inner + (1.0 - in) * outer);
   }
   Eigen::Vector2d gradW(const Eigen::Vector2d& x_ab) const { return dW_over_r(x_ab.norm()) * x_ab; }

@@ -34,7 +34,7 @@ void State::refresh_kernel_pairs() {
     std::fill(P.last.begin(), P.last.end(), 0u);
     return;
   }
-  const CubicSpline& W = *kernel;
+  const CubicSpline W = *kernel;  // a copy: the stores below cannot alias its constants
   const double support2 = W.support() * W.support();
   // Raw pointers: the stores below would otherwise make the compiler reload every vector's data.
   const Vec2* xs = soil.x.data();
@@ -51,12 +51,16 @@ void State::refresh_kernel_pairs() {
       if (b >= ns && b < g0) continue;  // a rigid-body particle: contact, not SPH
       const Vec2 xab = xa - (b < ns ? xs[b] : xg[b - g0]);
       const double r2 = xab.squaredNorm();
-      // Written always, kept when inside the support: no mispredicted branch per pair.
+      // Written always, kept when inside the support: no mispredicted branch per pair. The slot
+      // holds r^2 until the loop below turns it into the factor.
       pj[k] = b;
-      pw[k] = W.dW_over_r(std::sqrt(r2));
+      pw[k] = r2;
       k += r2 < support2 ? 1u : 0u;
     }
     P.last[a] = k;
+    // The kernel factor of the pairs kept only (about 4 in 5 of the list's with the skin), in a loop
+    // of its own over contiguous slots, so it vectorises: the same operations on each r, the same bits.
+    for (std::uint32_t s = P.first[a]; s < k; ++s) pw[s] = W.dW_over_r(std::sqrt(pw[s]));
   }
 }
 

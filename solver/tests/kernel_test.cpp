@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 using sph::CubicSpline;
 
@@ -43,6 +45,31 @@ TEST(Kernel, GradientIsAntisymmetricAndMatchesDerivative) {
   const double fd = (W.W(Eigen::Vector2d(xab.x() + e, xab.y()).norm()) - W.W(Eigen::Vector2d(xab.x() - e, xab.y()).norm())) / (2 * e);
   EXPECT_NEAR(g_ab.x(), fd, 1e-6 * std::abs(fd));
   EXPECT_EQ(W.W(W.support() * 1.0001), 0.0);
+}
+
+// dW/dr / r picks its piece by q < 1 without a branch: to the bit the piecewise formula on both
+// sides of q = 1 (ulps apart), at q = 1 itself (where the pieces meet), at 0 and up to and beyond the
+// support.
+TEST(Kernel, GradientFactorIsThePiecewiseFormulaToTheBit) {
+  const double h = 0.013;
+  const CubicSpline W(h);
+  const double inv_h = 1.0 / h, sigma = 10.0 / (7.0 * M_PI * h * h);
+  auto piecewise = [&](double r) {
+    const double q = r * inv_h;
+    const double f = q < 1.0 ? -3.0 + 2.25 * q : -0.75 * std::max(2.0 - q, 0.0) * std::max(2.0 - q, 0.0) / q;
+    return sigma * inv_h * inv_h * f;
+  };
+  std::vector<double> rs{0.0, 0.25 * h, 0.999 * h, 1.5 * h, 1.999 * h, 2.0 * h, 2.5 * h};
+  bool one = false;  // some r gives q = 1 exactly
+  for (const double q : {1.0, 2.0}) {
+    double r = std::nextafter(std::nextafter(q * h, 0.0), 0.0);
+    for (int k = 0; k < 5; ++k, r = std::nextafter(r, 1.0)) {
+      rs.push_back(r);
+      one = one || r * inv_h == 1.0;
+    }
+  }
+  EXPECT_TRUE(one);
+  for (const double r : rs) EXPECT_EQ(W.dW_over_r(r), piecewise(r)) << "r / h = " << r / h;
 }
 
 // Sum_b (m_b/rho_b) grad W_ab = 0 on a full lattice (symmetry), to round-off.

@@ -113,7 +113,7 @@ TEST(KernelPairs, AreTheSupportPairsOfASkinPaddedListAfterMotion) {
       const std::uint32_t b = st.pairs.j[k];
       got.insert(b);
       const double r = (st.soil.x[a] - all[b]).norm();
-      EXPECT_DOUBLE_EQ(st.pairs.dw_over_r[k], st.kernel->dW_over_r(r));
+      EXPECT_EQ(st.pairs.dw_over_r[k], st.kernel->dW_over_r(r));  // to the bit: the same r, the same operations
     }
     EXPECT_EQ(got, brute(all, a, support)) << "particle " << a;
     total += got.size();
