@@ -146,7 +146,7 @@ void RigidBodiesEffect::begin_step(const State& s) {
   for (std::size_t i = 0; i < active_.size(); ++i) active_[i] = s.rigid.bodies[i].moving(s.t);
 }
 
-void RigidBodiesEffect::kick_bodies(State& s, double half_dt, bool fast_forces, bool place) {
+void RigidBodiesEffect::kick_bodies(State& s, double half_dt, bool place) {
   auto& bodies = s.rigid.bodies;
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     if (!active_[i]) continue;
@@ -156,8 +156,8 @@ void RigidBodiesEffect::kick_bodies(State& s, double half_dt, bool fast_forces, 
       b.vel = b.motion.velocity_at(s.t);
       b.omega = 0;
     } else {
-      b.vel += (half_dt / b.mass) * (fast_forces ? b.force_fast : b.force);          // eqs 14, 16
-      b.omega += (half_dt / b.inertia) * (fast_forces ? b.torque_fast : b.torque);  // eqs 15, 17
+      b.vel += (half_dt / b.mass) * (b.force_fast + b.force);          // eqs 14, 16
+      b.omega += (half_dt / b.inertia) * (b.torque_fast + b.torque);  // eqs 15, 17
     }
     if (place) place_particles(s.rigid, i);
   }

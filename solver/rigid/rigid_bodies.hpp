@@ -23,12 +23,12 @@ class RigidBodiesEffect : public Effect {
   void initialise(State& s) override;
   // Called by the time loop (run/simulation.cpp), not through the generic hooks, because the bodies
   // are sub-cycled: begin_step fixes which bodies move in this step (a held body takes part in a
-  // whole step or not at all), kick_bodies adds half_dt * (slow or fast) force / mass (eqs 14-17) and,
+  // whole step or not at all), kick_bodies adds half_dt * (fast + slow) force / mass (eqs 14-17) and,
   // with `place`, sets the particles' velocities from it; move_bodies advances com and angle and
   // places the particles. A sub-step's kicks need not place: move_bodies places right after the
   // first, and the next sub-step's move after the last (only the step's last kick must).
   void begin_step(const State& s);
-  void kick_bodies(State& s, double half_dt, bool fast_forces, bool place = true);
+  void kick_bodies(State& s, double half_dt, bool place);
   void move_bodies(State& s, double dt);
 
   // Sets every boundary particle's position and velocity from its body (eq. 18).

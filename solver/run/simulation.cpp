@@ -175,7 +175,6 @@ void Simulation::kick(double half_dt) {
 #pragma omp parallel for schedule(static) if(soil.size() >= kMinParallel)
     for (std::size_t a = 0; a < soil.size(); ++a) soil.v[a] += half_dt * soil.a[a];
   });
-  if (rigid_) timed("rigid_bodies", [&] { rigid_->kick_bodies(state_, half_dt, false); });
   for (auto& e : effects_) timed(e->name(), [&] { e->kick(state_, half_dt); });
 }
 
@@ -188,12 +187,17 @@ void Simulation::drift(double dt) {
   for (auto& e : effects_) timed(e->name(), [&] { e->drift(state_, dt); });
 }
 
-// One leapfrog step of the soil with the rigid bodies sub-cycled inside it (impulse multiple time
-// stepping, r-RESPA: Tuckerman, Berne & Martyna 1992): the slow forces (soil stress, soil-body
-// contact) kick at the ends of the step, the fast ones (stiff block contacts, gravity and damping of
-// the bodies) in each of m sub-steps, m = ceil(dt / dt_fast). Time-reversible and symplectic like
-// the plain leapfrog, which it is when m = 1. The bodies' gravity is fast on purpose: a constant
-// force delivered as impulses every dt would pump a resting block at its contact frequency.
+// One leapfrog step of the soil with the rigid bodies sub-cycled inside it: the soil kicks with its
+// forces at the ends of the step; the bodies take m sub-steps, m = ceil(dt / dt_fast), each kicked
+// by the fast forces of that sub-step (stiff block contacts, gravity and damping of the bodies) plus
+// the slow ones (the soil's contact and stress on them, computed once per step at its start) held
+// constant over the step. The slow forces are not delivered as impulses at the step's ends
+// (r-RESPA, Tuckerman, Berne & Martyna 1992): a body in a stiff frictional contact took every such
+// impulse as a blow at its contact frequency (omega dt > 2 is why it is sub-cycled), and a contact
+// near its Coulomb limit slipped a little at each: a wall held by its base below the limit crept
+// at ~0.1 mm/s (validation/six_block_collapse). Held constant, a steady load is a steady load. Both
+// sides still receive the same impulse over the step to first order (the bodies a half step later),
+// and with m = 1 the step is the plain leapfrog but for that lag.
 void Simulation::step() {
   const double dt = state_.dt;
   const int m = rigid_ ? substeps() : 1;
@@ -208,12 +212,12 @@ void Simulation::step() {
     state_.dt = h;
     for (int k = 0; k < m; ++k) {
       timed("rigid_bodies", [&] {
-        rigid_->kick_bodies(state_, 0.5 * h, true, false);
+        rigid_->kick_bodies(state_, 0.5 * h, false);
         rigid_->move_bodies(state_, h);
       });
       state_.t = t0 + (k + 1) * h;
       compute_fast_forces();
-      timed("rigid_bodies", [&] { rigid_->kick_bodies(state_, 0.5 * h, true, k + 1 == m); });
+      timed("rigid_bodies", [&] { rigid_->kick_bodies(state_, 0.5 * h, k + 1 == m); });
     }
     state_.dt = dt;
     state_.t = t0;
