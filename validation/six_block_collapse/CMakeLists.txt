@@ -17,10 +17,8 @@ set(wall_deviation "run-out of Block No. 1 (farthest block front) vs experiment"
                    "wall collapses (a block moves > 1.25 cm or turns > 15 deg)")
 # Coarse (0.5 cm) in the quick tier, with the scene's surface contact and with the paper's particle
 # contact (the model of the paper and of this case's earlier baselines), side by side.
-# With the surface contact the standing coarse wall still creeps at 2.1 s (0.25 mm/s, kinetic
-# energy 6e-4 of its small peak: README "Result"), so "reached rest" is a known deviation there too.
 vv_add_case(six_block_collapse_coarse COMMAND case_six_block_collapse --level coarse KIND validation TIER quick TIMEOUT 1200
-            KNOWN_DEVIATIONS ${wall_deviation} "reached rest (KE < 1e-4 of peak) before the end time")
+            KNOWN_DEVIATIONS ${wall_deviation})
 vv_add_case(six_block_collapse_coarse_particles COMMAND case_six_block_collapse --level coarse --contact particles
             KIND validation TIER quick TIMEOUT 1200 KNOWN_DEVIATIONS ${wall_deviation})
 # The paper's resolution (0.25 cm): the judged run-out. Known deviation (README "Result"): the model
