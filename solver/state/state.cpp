@@ -20,6 +20,16 @@ void State::build_neighbours(double cutoff) {
   refresh_kernel_pairs();
 }
 
+// dW/dr / r in place of r^2 over [begin, end). Also compiled for AVX2 and chosen at load time where
+// the CPU has it: four pairs per square root and division instead of two, and no FMA in either
+// version, so the same bits on any CPU.
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+static void kernel_factors(const CubicSpline W, double* begin, double* end) {
+  for (double* p = begin; p != end; ++p) *p = W.dW_over_r(std::sqrt(*p));
+}
+
 void State::refresh_kernel_pairs() {
   const std::size_t ns = soil.size(), g0 = ghost_offset();
   auto& P = pairs;
@@ -34,7 +44,7 @@ void State::refresh_kernel_pairs() {
     std::fill(P.last.begin(), P.last.end(), 0u);
     return;
   }
-  const CubicSpline W = *kernel;  // a copy: the stores below cannot alias its constants
+  const CubicSpline& W = *kernel;
   const double support2 = W.support() * W.support();
   // Raw pointers: the stores below would otherwise make the compiler reload every vector's data.
   const Vec2* xs = soil.x.data();
@@ -60,7 +70,7 @@ void State::refresh_kernel_pairs() {
     P.last[a] = k;
     // The kernel factor of the pairs kept only (about 4 in 5 of the list's with the skin), in a loop
     // of its own over contiguous slots, so it vectorises: the same operations on each r, the same bits.
-    for (std::uint32_t s = P.first[a]; s < k; ++s) pw[s] = W.dW_over_r(std::sqrt(pw[s]));
+    kernel_factors(W, pw + P.first[a], pw + k);
   }
 }
 
