@@ -163,9 +163,12 @@ double MirrorWalls::push(double d) const {
 // Applied as a force that stops at most the velocity already there (the former cap |v_t| / dt), the
 // friction could only remove motion, never balance the load: a particle under a steady tangential
 // load a_t crept at about a_t dt, and a slope held by the base crept in proportion to the step.
+// The step's end kick and the next step's first kick see the same positions, stresses and pairs, so a
+// reaction computed in one is kept (stamped with the step) for the other.
 void MirrorWalls::kick(State& st, double half_dt) {
   const std::size_t n = st.soil.size();
   const double reach = st.kernel->support();
+  reactions_.resize(n * walls_.size());
 #pragma omp parallel for schedule(static) if(n >= kMinParallel)
   for (std::size_t a = 0; a < n; ++a) {
     const double mu = friction_[static_cast<std::size_t>(st.soil.material[a])];
@@ -179,7 +182,9 @@ void MirrorWalls::kick(State& st, double half_dt) {
       const Vec2 vt = v - v.dot(nw) * nw;
       const double speed = vt.norm();
       if (speed <= 0.0) continue;
-      const Reaction r = image_reaction(st, a, k);
+      Stamped& kept = reactions_[a * walls_.size() + k];
+      if (kept.step != st.step) kept = {st.step, image_reaction(st, a, k)};
+      const Reaction& r = kept.reaction;
       const Vec2 dir = vt / speed;
       const double given = std::max(0.0, -r.tangential.dot(dir));  // what the images' shear resists already
       const double room = (mu * (std::max(0.0, r.normal) + push(d)) - given) * half_dt;

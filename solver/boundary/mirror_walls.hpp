@@ -70,6 +70,8 @@ class MirrorWalls : public Effect {
   double r0_ = 0, stiffness_ = 0;  // no-penetration reach (m) and c_p^2 / dx (m/s^2)
   std::vector<double> friction_;    // tan(phi) per material
   std::vector<std::vector<int>> chain_;  // per ghost: the walls it was reflected across
+  struct Stamped { std::size_t step = ~std::size_t(0); Reaction reaction{}; };
+  std::vector<Stamped> reactions_;  // per (particle, wall): the last reaction the friction computed, and its step
 };
 
 }  // namespace sph
