@@ -5,9 +5,9 @@ target_compile_definitions(case_bar_collapse PRIVATE SPH_CASE_DIR="${CMAKE_CURRE
 # Quick: 4 and 2 mm (1250 and 5000 particles, ~1 min on one core), judged at 2 mm. Full: 4, 2 and
 # 1 mm (20,000 particles, ~26 min on one shared core) and the three-grid GCI, judged at 1 mm.
 # Known deviations (README "Result"): the failure line is 7 deg flatter than the experiment's at
-# every level, grid-converged (GCI 1.7 %): a model error, not a numerical one; at 1 mm the toe lies
-# 6 % beyond the experiment's (grid-converged 0.411 m, 7 %), the 2 mm level still 3 % short of that.
+# every level, grid-converged (GCI 1.2 %): a model error, not a numerical one. (The toe at 1 mm,
+# +6 % before the fixed base held a load statically, is +0.2 % since: README.)
 vv_add_case(bar_collapse COMMAND case_bar_collapse KIND validation TIER quick TIMEOUT 600
             KNOWN_DEVIATIONS "failure-line angle (displacement > 2 mm) (2 mm)")
 vv_add_case(bar_collapse_full COMMAND case_bar_collapse KIND validation TIER full TIMEOUT 14400 THREADS 2
-            KNOWN_DEVIATIONS "failure-line angle (displacement > 2 mm) (1 mm)" "toe (1 % mass front) (1 mm)")
+            KNOWN_DEVIATIONS "failure-line angle (displacement > 2 mm) (1 mm)")
