@@ -34,7 +34,7 @@ MirrorWalls::MirrorWalls(const Scene& scene) {
 void MirrorWalls::initialise(State& st) {
   for (std::size_t k = 0; k < walls_.size(); ++k)
     for (std::size_t a = 0; a < st.soil.size(); ++a) {
-      const double d = (st.soil.x[a] - walls_[k].point).dot(walls_[k].normal);
+      const double d = walls_[k].distance(st.soil.x[a]);
       if (d < 0.0) {
         std::ostringstream o;
         o << file_ << ": wall '" << names_[k] << "': soil particle at (" << st.soil.x[a].x() << ", " << st.soil.x[a].y()
@@ -94,7 +94,7 @@ void MirrorWalls::build(State& st, bool positions) {
     for (std::size_t a = 0; a < soil.size(); ++a) {
       near.clear();
       for (std::size_t k = 0; k < walls_.size(); ++k) {
-        const double d = (soil.x[a] - walls_[k].point).dot(walls_[k].normal);
+        const double d = walls_[k].distance(soil.x[a]);
         if (d < reach) near.push_back(static_cast<int>(k));
       }
       // One image per near wall and one per pair of them (corners), bounded before they are stored.
@@ -122,7 +122,7 @@ void MirrorWalls::build(State& st, bool positions) {
     Stress s = soil.s[a];
     for (int k : chain_[g]) {
       const Image& w = walls_[static_cast<std::size_t>(k)];
-      const Vec2 x_img = x - 2.0 * (x - w.point).dot(w.normal) * w.normal;
+      const Vec2 x_img = x - 2.0 * w.distance(x) * w.normal;
       s = reflect(s, w.normal, w.free_slip);
       // Normal stress extended with the hydrostatic gradient: d sigma_nn / dn = -rho g.n; bounded by
       // twice the particle's own normal compression (hydrostatic_extension).
@@ -175,7 +175,7 @@ void MirrorWalls::kick(State& st, double half_dt) {
     if (mu <= 0.0) continue;
     for (std::size_t k = 0; k < walls_.size(); ++k) {
       if (walls_[k].free_slip) continue;
-      const double d = (st.soil.x[a] - walls_[k].point).dot(walls_[k].normal);
+      const double d = walls_[k].distance(st.soil.x[a]);
       if (d >= reach || d < 0.0) continue;
       const Vec2& nw = walls_[k].normal;
       Vec2& v = st.soil.v[a];
@@ -246,7 +246,7 @@ void MirrorWalls::forces(State& st) {
 #pragma omp parallel for schedule(static) reduction(min : crossed) if(n >= kMinParallel)
   for (std::size_t a = 0; a < n; ++a)
     for (std::size_t k = 0; k < walls_.size(); ++k) {
-      const double d = (st.soil.x[a] - walls_[k].point).dot(walls_[k].normal);
+      const double d = walls_[k].distance(st.soil.x[a]);
       if (d >= reach) continue;
       if (d < 0.0) {
         crossed = std::min(crossed, a);
@@ -256,7 +256,7 @@ void MirrorWalls::forces(State& st) {
     }
   if (crossed == n) return;
   for (std::size_t k = 0; k < walls_.size(); ++k)
-    if ((st.soil.x[crossed] - walls_[k].point).dot(walls_[k].normal) < 0.0) {
+    if (walls_[k].distance(st.soil.x[crossed]) < 0.0) {
       std::ostringstream o;
       o << "guard 'wall crossing': soil particle " << st.soil.id[crossed] << " at (" << st.soil.x[crossed].x() << ", "
         << st.soil.x[crossed].y() << ") m crossed wall '" << names_[k] << "' at t = " << st.t

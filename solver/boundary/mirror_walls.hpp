@@ -57,7 +57,11 @@ class MirrorWalls : public Effect {
   void restore(std::istream& i) override;
 
  private:
-  struct Image { Vec2 point, normal; bool free_slip; };
+  struct Image {
+    Vec2 point, normal;
+    bool free_slip;
+    double distance(const Vec2& x) const { return (x - point).dot(normal); }  // signed, > 0 on the soil's side
+  };
   Vec2 mirror_velocity(const Image& w, const Vec2& v) const;
   struct Reaction { double normal; Vec2 tangential; };  // per unit mass, normal along the wall normal
   Reaction image_reaction(const State& s, std::size_t a, std::size_t wall) const;
