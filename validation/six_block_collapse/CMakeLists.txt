@@ -29,7 +29,9 @@ vv_add_case(six_block_collapse_particles COMMAND case_six_block_collapse --level
             TIER full TIMEOUT 14400 THREADS 2 KNOWN_DEVIATIONS ${wall_deviation})
 # 0.125 cm (the paper's scene with every spacing halved), for the three-level GCI of the run-out
 # (six_block_uncertainty): about 8x the 0.25 cm cost, ~30 min on both cores.
+# Known deviation there too (README, the 0.125 cm paragraph after the 0.5 cm table): with the surface contact the
+# finest wall is not at rest at the 2.1 s cap (its backfill rings at 49 Hz, Block No. 1 creeps).
 vv_add_case(six_block_collapse_finest COMMAND case_six_block_collapse --level finest KIND validation TIER full TIMEOUT 14400 THREADS 2
-            KNOWN_DEVIATIONS ${wall_deviation})
+            KNOWN_DEVIATIONS ${wall_deviation} "reached rest (KE < 1e-4 of peak) before the end time")
 vv_add_case(six_block_collapse_finest_particles COMMAND case_six_block_collapse --level finest --contact particles KIND validation
             TIER full TIMEOUT 14400 THREADS 2 KNOWN_DEVIATIONS ${wall_deviation})

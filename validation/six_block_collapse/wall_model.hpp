@@ -15,6 +15,9 @@ namespace wall {
 
 constexpr int kCourses = 6;  // the paper's wall
 constexpr double kG = 9.81;  // m/s^2, the scene's gravity (unit weight -> density)
+// The window of the studies near the limit state (input sample, strength bisection): 6 s after the
+// release, since walls there come to rest later than the nominal one (the scene stops at 2.1 s).
+constexpr double kStudyEndTime = 6.1;  // s
 
 // The inputs the uncertainty study varies; the defaults are the paper's values (sect. 3-4).
 struct Inputs {
@@ -75,6 +78,9 @@ struct Result {
   // collapses travels ~15 cm (the experiment's Block No. 1 ends 15 cm beyond the wall's toe).
   bool collapsed = false;
   double largest_move = 0, largest_turn_deg = 0;  // the measures behind it
+  // The studies' verdict (strength, height): a wall stands when it is at rest before the end time
+  // and has not collapsed; one still moving has not stood, whatever it has moved so far.
+  bool stood() const { return at_rest && !collapsed; }
   double toe = 0;               // m, farthest soil particle + dx/2
   std::vector<std::array<double, 2>> surface;  // (x, height) of the final free surface
   double failure_area = 0;      // m^2/m, soil with plastic strain above kFailureStrain (current volume)

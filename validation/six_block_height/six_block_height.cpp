@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
                                                                            : "/scenes/six_block_collapse.toml");
   const std::vector<int> courses = level == "coarse" ? std::vector<int>{4, 5, 6, 7, 8} : std::vector<int>{5, 6, 7};
   std::ofstream csv(res.file("height.csv"));
-  csv << "courses,collapsed,largest_move_m,largest_turn_deg,runout_m,at_rest,wall_s,fs_battered_back,fs_vertical_back_phi,"
+  csv << "courses,falls,largest_move_m,largest_turn_deg,runout_m,at_rest,wall_s,fs_battered_back,fs_vertical_back_phi,"
          "fs_stepped_face,fs_rankine_back\n";
   int critical = 0;
   nlohmann::json rows = nlohmann::json::array();
@@ -39,10 +39,11 @@ int main(int argc, char** argv) {
     opt.courses = n;
     const wall::Result r = wall::run(scene, wall::Inputs{}, opt);
     const double runout = r.final[static_cast<std::size_t>(r.farthest)].front;
-    if (r.collapsed && critical == 0) critical = n;
-    csv << n << ',' << r.collapsed << ',' << r.largest_move << ',' << r.largest_turn_deg << ',' << runout << ','
+    const bool falls = !r.stood();
+    if (falls && critical == 0) critical = n;
+    csv << n << ',' << falls << ',' << r.largest_move << ',' << r.largest_turn_deg << ',' << runout << ','
         << r.at_rest << ',' << r.wall_s;
-    nlohmann::json row = {{"courses", n}, {"collapsed", r.collapsed}, {"largest_move_m", r.largest_move},
+    nlohmann::json row = {{"courses", n}, {"falls", falls}, {"at_rest", r.at_rest}, {"largest_move_m", r.largest_move},
                           {"largest_turn_deg", r.largest_turn_deg}, {"runout_m", runout}, {"completed", r.completed}};
     for (const auto id : analysis::kIdealisations) {
       const double fs = analysis::analyse_wall(wall::reference_wall(wall::Inputs{}, n), id).fs_sliding;
@@ -52,15 +53,16 @@ int main(int argc, char** argv) {
     csv << std::endl;
     rows.push_back(row);
     std::printf("  %d courses: %s (largest move %.4f m, turn %.1f deg, run-out %.4f m, %.0f s)%s\n", n,
-                r.collapsed ? "collapses" : "stands", r.largest_move, r.largest_turn_deg, runout, r.wall_s,
+                r.collapsed ? "collapses" : (falls ? "does not stand (still moving)" : "stands"), r.largest_move,
+                r.largest_turn_deg, runout, r.wall_s,
                 r.completed ? "" : (" guard: " + r.diagnosis).c_str());
-    res.add({std::to_string(n) + " courses: collapsed", r.collapsed ? 1.0 : 0.0, NAN, 0, "-", "blocks' motion", Check::info});
+    res.add({std::to_string(n) + " courses: falls (collapsed or still moving)", falls ? 1.0 : 0.0, NAN, 0, "-", "blocks' motion", Check::info});
   }
   csv.close();
   res.series("height", res.file("height.csv"));
   res.extra()["heights"] = rows;
   // An integer: tolerance 0. 0 when no height of the study collapsed (the critical n lies above).
-  res.add({"critical number of courses (smallest that collapses; 0: none up to the largest run)",
+  res.add({"critical number of courses (smallest that collapses, 0 if none up to the largest run)",
            static_cast<double>(critical), 6.0, 0.0, "-", "experiment, paper sect. 3", Check::absolute});
   for (const auto id : analysis::kIdealisations)  // NaN (null): none up to 60 courses
     res.add({std::string("limit-equilibrium critical courses, ") + analysis::to_string(id),

@@ -75,18 +75,25 @@ int main(int argc, char** argv) {
   gsl_set_error_handler_off();
   const std::string scene = std::string(SPH_DATA_DIR) + "/scenes/six_block_collapse_coarse.toml";
   std::ofstream csv(res.file("bisection.csv"));
-  csv << "F,collapsed,largest_move_m,largest_turn_deg,runout_m,wall_s\n";
+  csv << "F,falls,largest_move_m,largest_turn_deg,runout_m,at_rest,t_after_release_s,wall_s\n";
   std::vector<std::pair<double, double>> runouts;  // (F, Block No. 1's front), for the plot
+  int runs = 0, runs_at_rest = 0;  // a verdict counts only on a wall that stopped before the cap
   auto collapses = [&](double F) {
-    const wall::Result r = wall::run(scene, reduced(F), wall::Options{});
+    wall::Options opt;
+    opt.end_time = wall::kStudyEndTime;
+    const wall::Result r = wall::run(scene, reduced(F), opt);
+    const bool falls = !r.stood();  // else the verdict would depend on where the run is stopped
     const double runout = r.final[static_cast<std::size_t>(r.farthest)].front;
     runouts.emplace_back(F, runout);
-    csv << F << ',' << r.collapsed << ',' << r.largest_move << ',' << r.largest_turn_deg << ',' << runout << ',' << r.wall_s
-        << std::endl;
-    std::printf("  F = %.4f: %s (largest move %.4f m, turn %.1f deg, run-out %.4f m, %.0f s)%s\n", F,
-                r.collapsed ? "collapses" : "stands", r.largest_move, r.largest_turn_deg, runout, r.wall_s,
+    ++runs;
+    runs_at_rest += r.at_rest ? 1 : 0;
+    csv << F << ',' << falls << ',' << r.largest_move << ',' << r.largest_turn_deg << ',' << runout << ',' << r.at_rest
+        << ',' << r.t_end - r.t_release << ',' << r.wall_s << std::endl;
+    std::printf("  F = %.4f: %s (largest move %.4f m, turn %.1f deg, run-out %.4f m, %s at %.2f s after the release, %.0f s)%s\n",
+                F, r.collapsed ? "collapses" : (falls ? "does not stand" : "stands"), r.largest_move, r.largest_turn_deg, runout,
+                r.at_rest ? "at rest" : "NOT at rest", r.t_end - r.t_release, r.wall_s,
                 r.completed ? "" : (" guard: " + r.diagnosis).c_str());
-    return r.collapsed;
+    return falls;
   };
   // Bracket: F = 1 (the scene), then up in steps of 0.25 until the wall collapses.
   double lo = 1.0, hi = NAN;
@@ -122,6 +129,10 @@ int main(int argc, char** argv) {
       {{{"title", "Run-out of Block No. 1 against the strength factor F (every friction divided by F), with the experiment's 68 cm"},
         {"series", "runout_vs_F"}, {"x", "F"}, {"y", {"model_runout_m", "experiment_m"}}, {"xlabel", "F [-]"},
         {"ylabel", "Block No. 1 front [m]"}, {"logx", false}, {"logy", false}}});
+  // Every verdict on a wall at rest: a wall still moving at the cap is judged by where it was
+  // stopped, not by whether it stands.
+  res.add({"bisection runs that reached rest before the cap (fraction)", runs > 0 ? double(runs_at_rest) / runs : 0.0, 1.0, 1.0,
+           "-", "kinetic energy below 1e-4 of its peak (wall_model.cpp)", Check::at_least});
   const double F_model = std::isfinite(lo) && std::isfinite(hi) ? 0.5 * (lo + hi) : NAN;
   res.add({"model factor of safety F (bisection midpoint)", F_model, NAN, 0, "-", "this case", Check::info});
   res.add({"F bracket: stands at", lo, NAN, 0, "-", "", Check::info});

@@ -17,6 +17,10 @@ target_link_libraries(case_six_block_uncertainty PRIVATE six_block_design vv_war
 # six_block_uncertainty) and the paper's particle contact (six_block_sample_particles_NN,
 # six_block_uncertainty_particles), each gathered with the run-outs of its own model's levels.
 math(EXPR last "${kSamples} - 1")
+# Known deviation (README "Result"): with the surface contact three points of the default design,
+# the walls at or just past their limit state, still move at the 6 s cap; their run-outs are lower
+# bounds. The particle contact's rows (6-8 % more friction felt) stop all ten.
+set(moving_at_cap_surface 01 06 08)
 foreach(model surface particles)
   if(model STREQUAL "surface")
     set(suffix "")
@@ -30,8 +34,12 @@ foreach(model surface particles)
     if(len EQUAL 1)
       set(id 0${i})
     endif()
+    set(deviation "")
+    if(model STREQUAL "surface" AND id IN_LIST moving_at_cap_surface AND kSamples EQUAL 10)
+      set(deviation KNOWN_DEVIATIONS "reached rest before the end time")
+    endif()
     vv_add_case(six_block_sample${suffix}_${id} COMMAND case_six_block_sample --sample ${i} --contact ${model}
-                KIND validation TIER full TIMEOUT 3600)
+                KIND validation TIER full TIMEOUT 3600 ${deviation})
     list(APPEND samples_fixtures six_block_sample${suffix}_${id}_results)
   endforeach()
   vv_add_case(six_block_uncertainty${suffix} COMMAND case_six_block_uncertainty --contact ${model} KIND validation TIER full)

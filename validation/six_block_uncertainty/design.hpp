@@ -22,8 +22,8 @@ constexpr unsigned long kSeed = 20240605;  // fixed: the design is part of the c
 // sample and gather programs take another with --points N, the same N for every point and the gather.
 constexpr int kSamples = SIX_BLOCK_SAMPLES;
 constexpr int kMaxSamples = 10000;  // a bound for --points, far above any affordable study
-// Each point's simulated end time: 6 s after the release (sample.cpp; --end shortens it).
-constexpr double kEndTime = 6.1;
+// Each point's simulated end time (sample.cpp; --end shortens it).
+constexpr double kEndTime = kStudyEndTime;
 
 // --points N of the sample and the gather (default kSamples): given more than once, or not an
 // integer in [1, kMaxSamples], it ends the program with status 2 and a message naming `program`.

@@ -230,7 +230,7 @@ int main(int argc, char** argv) {
     res.add({"u_num, time-step part (time_step_study, 0.5 cm)", u_time, NAN, 0, "m", "verification/time_step_study", Check::info});
   } else {
     res.note("the time-step study's results are missing (time_step_study, full tier): u_num is the spatial part only "
-             "and understates the numerical uncertainty by up to 0.12 cm (that study's 0.5 cm figure)");
+             "and leaves out its time-step part");
   }
   const double E = S - kD;
   const double u_val = std::sqrt((std::isfinite(u_num) ? u_num * u_num : 0.0) + (std::isfinite(u_input) ? u_input * u_input : 0.0) + kUD * kUD);

@@ -6,8 +6,5 @@ target_compile_definitions(case_time_step_study PRIVATE
   VV_CASE_BAR_COLLAPSE="$<TARGET_FILE:case_bar_collapse>"
   VV_CASE_SIX_BLOCK="$<TARGET_FILE:case_six_block_collapse>")
 add_dependencies(case_time_step_study case_elastic_column case_bar_collapse case_six_block_collapse)
-# Full tier: eight time steps of three cases, about 20 min on one core (README.md here).
-# Known deviation (README "Result"): the six-block wall's run-out carries a first-order time error of
-# 1.2 mm at its scene's cfl 0.2, 0.28 of its spatial error; a tenth would need cfl 0.07 (3x the steps).
-vv_add_case(time_step_study COMMAND case_time_step_study KIND verification TIER full TIMEOUT 7200
-            KNOWN_DEVIATIONS "six_block_collapse_coarse: time error at the scene's cfl / max(0.1 spatial error, 2 scatter)")
+# Full tier: seven time steps of three cases, about 9 min on one core (README.md here).
+vv_add_case(time_step_study COMMAND case_time_step_study KIND verification TIER full TIMEOUT 7200)
