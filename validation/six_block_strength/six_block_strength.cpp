@@ -1,8 +1,9 @@
 // Case: the model's own factor of safety of the six-block wall (README.md here). Every friction
 // of the scene divided by F (tan phi of the soil, and so its friction on the fixed walls, and the
-// three block coefficients): the smallest F at which the model wall collapses, by bisection to
-// 0.02, beside the strength-reduction factor of the limit-equilibrium reference for the same
-// reduction (solver/analysis/limit_equilibrium.hpp), for each idealisation of the stepped back.
+// three block coefficients): the smallest F at which the model wall no longer stands
+// (wall_model.hpp, Result::stood), by bisection to 0.02, beside the strength-reduction factor of
+// the limit-equilibrium reference for the same reduction (solver/analysis/limit_equilibrium.hpp),
+// for each idealisation of the stepped back.
 #include "wall_model.hpp"
 
 #include "analysis/limit_equilibrium.hpp"
@@ -69,7 +70,7 @@ int main(int argc, char** argv) {
     if (std::string(argv[i]) == "--level") level = argv[i + 1];
   CaseResults res(argc, argv, "validation",
                   "The model's factor of safety of the six-block wall (every friction divided by F until the wall "
-                  "collapses, bisection to 0.02) shall equal the limit-equilibrium reference's strength-reduction "
+                  "no longer stands, i.e. at rest within 6 s of the release and not collapsed; bisection to 0.02) shall equal the limit-equilibrium reference's strength-reduction "
                   "factor within the spread of its idealisations of the stepped back; the experiment (6 courses "
                   "collapse) means F <= 1.");
   gsl_set_error_handler_off();
@@ -78,7 +79,7 @@ int main(int argc, char** argv) {
   csv << "F,falls,largest_move_m,largest_turn_deg,runout_m,at_rest,t_after_release_s,wall_s\n";
   std::vector<std::pair<double, double>> runouts;  // (F, Block No. 1's front), for the plot
   int runs = 0, runs_at_rest = 0;  // a verdict counts only on a wall that stopped before the cap
-  auto collapses = [&](double F) {
+  auto falls_at = [&](double F) {
     wall::Options opt;
     opt.end_time = wall::kStudyEndTime;
     const wall::Result r = wall::run(scene, reduced(F), opt);
@@ -95,14 +96,14 @@ int main(int argc, char** argv) {
                 r.completed ? "" : (" guard: " + r.diagnosis).c_str());
     return falls;
   };
-  // Bracket: F = 1 (the scene), then up in steps of 0.25 until the wall collapses.
+  // Bracket: F = 1 (the scene), then up in steps of 0.25 until the wall falls.
   double lo = 1.0, hi = NAN;
-  if (collapses(lo)) {
+  if (falls_at(lo)) {
     hi = lo;
     lo = NAN;
   } else {
     for (double F = 1.25; F <= 3.001; F += 0.25) {
-      if (collapses(F)) {
+      if (falls_at(F)) {
         hi = F;
         break;
       }
@@ -112,7 +113,7 @@ int main(int argc, char** argv) {
   if (std::isfinite(lo) && std::isfinite(hi))
     while (hi - lo > 0.02) {  // 0.02: the resolution asked of F; each halving costs one run
       const double mid = 0.5 * (lo + hi);
-      (collapses(mid) ? hi : lo) = mid;
+      (falls_at(mid) ? hi : lo) = mid;
     }
   csv.close();
   res.series("bisection", res.file("bisection.csv"));
