@@ -81,6 +81,7 @@ struct Result {
   // The studies' verdict (strength, height): a wall stands when it is at rest before the end time
   // and has not collapsed; one still moving has not stood, whatever it has moved so far.
   bool stood() const { return at_rest && !collapsed; }
+  const char* verdict() const { return collapsed ? "collapses" : (at_rest ? "stands" : "does not stand (still moving)"); }
   double toe = 0;               // m, farthest soil particle + dx/2
   std::vector<std::array<double, 2>> surface;  // (x, height) of the final free surface
   double failure_area = 0;      // m^2/m, soil with plastic strain above kFailureStrain (current volume)

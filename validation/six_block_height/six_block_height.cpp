@@ -53,8 +53,7 @@ int main(int argc, char** argv) {
     csv << std::endl;
     rows.push_back(row);
     std::printf("  %d courses: %s (largest move %.4f m, turn %.1f deg, run-out %.4f m, %.0f s)%s\n", n,
-                r.collapsed ? "collapses" : (falls ? "does not stand (still moving)" : "stands"), r.largest_move,
-                r.largest_turn_deg, runout, r.wall_s,
+                r.verdict(), r.largest_move, r.largest_turn_deg, runout, r.wall_s,
                 r.completed ? "" : (" guard: " + r.diagnosis).c_str());
     res.add({std::to_string(n) + " courses: falls (collapsed or still moving)", falls ? 1.0 : 0.0, NAN, 0, "-", "blocks' motion", Check::info});
   }

@@ -70,15 +70,15 @@ int main(int argc, char** argv) {
     if (std::string(argv[i]) == "--level") level = argv[i + 1];
   CaseResults res(argc, argv, "validation",
                   "The model's factor of safety of the six-block wall (every friction divided by F until the wall "
-                  "no longer stands, i.e. at rest within 6 s of the release and not collapsed; bisection to 0.02) shall equal the limit-equilibrium reference's strength-reduction "
-                  "factor within the spread of its idealisations of the stepped back; the experiment (6 courses "
-                  "collapse) means F <= 1.");
+                  "no longer stands, i.e. is not at rest within 6 s of the release or collapses; bisection to 0.02) "
+                  "shall equal the limit-equilibrium reference's strength-reduction factor within the spread of its "
+                  "idealisations of the stepped back; the experiment (6 courses collapse) means F <= 1.");
   gsl_set_error_handler_off();
   const std::string scene = std::string(SPH_DATA_DIR) + "/scenes/six_block_collapse_coarse.toml";
   std::ofstream csv(res.file("bisection.csv"));
   csv << "F,falls,largest_move_m,largest_turn_deg,runout_m,at_rest,t_after_release_s,wall_s\n";
   std::vector<std::pair<double, double>> runouts;  // (F, Block No. 1's front), for the plot
-  int runs = 0, runs_at_rest = 0;  // a verdict counts only on a wall that stopped before the cap
+  int runs_at_rest = 0;  // a verdict counts only on a wall that stopped before the cap
   auto falls_at = [&](double F) {
     wall::Options opt;
     opt.end_time = wall::kStudyEndTime;
@@ -86,12 +86,11 @@ int main(int argc, char** argv) {
     const bool falls = !r.stood();  // else the verdict would depend on where the run is stopped
     const double runout = r.final[static_cast<std::size_t>(r.farthest)].front;
     runouts.emplace_back(F, runout);
-    ++runs;
     runs_at_rest += r.at_rest ? 1 : 0;
     csv << F << ',' << falls << ',' << r.largest_move << ',' << r.largest_turn_deg << ',' << runout << ',' << r.at_rest
         << ',' << r.t_end - r.t_release << ',' << r.wall_s << std::endl;
     std::printf("  F = %.4f: %s (largest move %.4f m, turn %.1f deg, run-out %.4f m, %s at %.2f s after the release, %.0f s)%s\n",
-                F, r.collapsed ? "collapses" : (falls ? "does not stand" : "stands"), r.largest_move, r.largest_turn_deg, runout,
+                F, r.verdict(), r.largest_move, r.largest_turn_deg, runout,
                 r.at_rest ? "at rest" : "NOT at rest", r.t_end - r.t_release, r.wall_s,
                 r.completed ? "" : (" guard: " + r.diagnosis).c_str());
     return falls;
@@ -132,8 +131,8 @@ int main(int argc, char** argv) {
         {"ylabel", "Block No. 1 front [m]"}, {"logx", false}, {"logy", false}}});
   // Every verdict on a wall at rest: a wall still moving at the cap is judged by where it was
   // stopped, not by whether it stands.
-  res.add({"bisection runs that reached rest before the cap (fraction)", runs > 0 ? double(runs_at_rest) / runs : 0.0, 1.0, 1.0,
-           "-", "kinetic energy below 1e-4 of its peak (wall_model.cpp)", Check::at_least});
+  res.add({"bisection runs that reached rest before the cap (fraction)", double(runs_at_rest) / double(runouts.size()), 1.0,
+           1.0, "-", "kinetic energy below 1e-4 of its peak (wall_model.cpp)", Check::at_least});
   const double F_model = std::isfinite(lo) && std::isfinite(hi) ? 0.5 * (lo + hi) : NAN;
   res.add({"model factor of safety F (bisection midpoint)", F_model, NAN, 0, "-", "this case", Check::info});
   res.add({"F bracket: stands at", lo, NAN, 0, "-", "", Check::info});
